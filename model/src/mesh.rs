@@ -1,0 +1,1 @@
+//! Panel mesh of a hull (quadrilaterals on its Lewis sections) and its export for BEM codes (WAMIT GDF).

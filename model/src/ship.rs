@@ -1,0 +1,1 @@
+//! The time-domain 4-DOF ship (sway, heave, roll, pitch).

@@ -1,0 +1,1 @@
+//! Reader of hydrodynamic databases in WAMIT format (.1, .3, .hst), as Capytaine exports them.

@@ -1,0 +1,1 @@
+//! The single table of FMU variables. Not yet implemented: see issue 3.
