@@ -1,1 +1,148 @@
-//! Frequency-domain solution of the linear ship model (core seed eqs. 7 and 8): RAOs, response spectra, significant amplitudes.
+//! Frequency-domain solution of the linear ship (core seed eqs. 7 and 8, all four degrees of
+//! freedom coupled): [-w_e^2 (M + A(U, w_e)) + i w_e (B(U, w_e) + B_visc) + C] xi = X(w, beta),
+//! with A(U), B(U) from zero-speed data by Salvesen-Tuck-Faltinsen
+//! (`hydrodynamics::radiation_at_speed`). RAOs are per unit wave amplitude, complex with the
+//! e^{+i w_e t} convention and phase referred to the wave elevation at the ship-frame origin.
+
+use crate::dof::SHIP_DOFS;
+use crate::error::{ModelError, Result};
+use crate::hydrodynamics::{encounter_frequency, radiation_at_speed};
+use crate::ship::ShipDefinition;
+use nalgebra::{Matrix4, Matrix6, Vector4};
+use num_complex::Complex64;
+
+/// Response of the four ship degrees of freedom (sway, heave, roll, pitch) to a unit-amplitude
+/// regular wave.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rao {
+    /// Absolute wave frequency (rad/s).
+    pub omega: f64,
+    /// Encounter frequency (rad/s), signed.
+    pub omega_encounter: f64,
+    pub wavenumber: f64,
+    /// Complex amplitudes per unit wave amplitude, at |w_e| with e^{+i |w_e| t}: m/m, rad/m.
+    pub motion: Vector4<Complex64>,
+}
+
+fn restrict(m: &Matrix6<f64>) -> Matrix4<f64> {
+    Matrix4::from_fn(|i, j| m[(SHIP_DOFS[i], SHIP_DOFS[j])])
+}
+
+/// Added mass and damping (zero-speed data with STF speed terms) in the four ship dofs at
+/// the (positive) encounter frequency.
+pub fn radiation_4dof(def: &ShipDefinition, omega_e: f64) -> (Matrix4<f64>, Matrix4<f64>) {
+    let (a0, b0) = def.database.radiation_at(omega_e);
+    let (a, b) = radiation_at_speed(&a0, &b0, omega_e, def.speed_m_s);
+    (restrict(&a), restrict(&b))
+}
+
+/// Dynamic stiffness Z(w_e) = -w_e^2 (M + A) + i w_e (B + B_visc) + C of the four ship dofs.
+pub fn impedance(def: &ShipDefinition, omega_e: f64) -> Matrix4<Complex64> {
+    let (a, b) = radiation_4dof(def, omega_e);
+    let m = restrict(&def.mass_matrix);
+    let c = restrict(&def.database.hydrostatics);
+    let bv = restrict(&def.viscous_damping);
+    Matrix4::from_fn(|i, j| {
+        Complex64::new(
+            -omega_e * omega_e * (m[(i, j)] + a[(i, j)]) + c[(i, j)],
+            omega_e * (b[(i, j)] + bv[(i, j)]),
+        )
+    })
+}
+
+/// RAO of the four ship dofs for a regular wave of absolute frequency `omega` and heading.
+pub fn rao(def: &ShipDefinition, omega: f64, heading: f64) -> Result<Rao> {
+    crate::error::positive("omega", omega)?;
+    crate::error::finite("heading", heading)?;
+    let k = def.water.wavenumber(omega);
+    let we = encounter_frequency(omega, k, def.speed_m_s, heading);
+    let x6 = def.database.excitation_at(omega, heading);
+    let mut x = Vector4::from_fn(|i, _| x6[SHIP_DOFS[i]]);
+    // A negative encounter frequency is the same oscillation at |w_e| with conjugate phase.
+    if we < 0.0 {
+        x = x.map(|c| c.conj());
+    }
+    let z = impedance(def, we.abs());
+    let motion = z.lu().solve(&x).ok_or_else(|| ModelError::Numerical {
+        what: "RAO".into(),
+        reason: format!("singular dynamic stiffness at w = {omega} rad/s, w_e = {we} rad/s"),
+    })?;
+    Ok(Rao {
+        omega,
+        omega_encounter: we,
+        wavenumber: k,
+        motion,
+    })
+}
+
+/// Response spectra and significant amplitudes of the four dofs in a long-crested sea of
+/// spectral density `spectrum(w)` (m^2 s), integrated by the trapezoid rule over `omegas`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ResponseStatistics {
+    pub omegas: Vec<f64>,
+    /// S_x(w) = |RAO|^2 S(w) per dof (in terms of absolute wave frequency).
+    pub response_spectra: Vec<[f64; 4]>,
+    /// Zeroth moments m0 per dof.
+    pub variance: [f64; 4],
+    /// Significant amplitude 2 sqrt(m0) per dof (m or rad).
+    pub significant_amplitude: [f64; 4],
+}
+
+pub fn response_statistics(
+    def: &ShipDefinition,
+    spectrum: impl Fn(f64) -> f64,
+    heading: f64,
+    omegas: &[f64],
+) -> Result<ResponseStatistics> {
+    if omegas.len() < 2 {
+        return Err(ModelError::InvalidInput {
+            name: "omegas".into(),
+            reason: "at least two frequencies are needed".into(),
+        });
+    }
+    let mut spectra = Vec::with_capacity(omegas.len());
+    for &w in omegas {
+        let r = rao(def, w, heading)?;
+        let s = spectrum(w);
+        spectra.push([0, 1, 2, 3].map(|i| r.motion[i].norm_sqr() * s));
+    }
+    let mut variance = [0.0; 4];
+    for n in 1..omegas.len() {
+        let dw = omegas[n] - omegas[n - 1];
+        for (i, v) in variance.iter_mut().enumerate() {
+            *v += 0.5 * dw * (spectra[n][i] + spectra[n - 1][i]);
+        }
+    }
+    Ok(ResponseStatistics {
+        omegas: omegas.to_vec(),
+        response_spectra: spectra,
+        variance,
+        significant_amplitude: variance.map(|v| 2.0 * v.sqrt()),
+    })
+}
+
+/// Undamped natural frequency of one ship dof (index into sway, heave, roll, pitch) from
+/// w^2 (M + A(U, w)) = C, by fixed-point iteration on the frequency-dependent added mass.
+pub fn natural_frequency(def: &ShipDefinition, dof: usize) -> Result<f64> {
+    let m = restrict(&def.mass_matrix)[(dof, dof)];
+    let c = restrict(&def.database.hydrostatics)[(dof, dof)];
+    if !(c > 0.0) {
+        return Err(ModelError::Numerical {
+            what: format!("natural frequency of {}", crate::dof::SHIP_DOF_NAMES[dof]),
+            reason: "no hydrostatic restoring in this degree of freedom".into(),
+        });
+    }
+    let mut w = (c / m).sqrt();
+    for _ in 0..200 {
+        let (a, _) = radiation_4dof(def, w);
+        let next = (c / (m + a[(dof, dof)])).sqrt();
+        if (next - w).abs() < 1e-12 * w {
+            return Ok(next);
+        }
+        w = 0.5 * (w + next);
+    }
+    Err(ModelError::Numerical {
+        what: format!("natural frequency of {}", crate::dof::SHIP_DOF_NAMES[dof]),
+        reason: "fixed-point iteration did not converge".into(),
+    })
+}

@@ -45,4 +45,59 @@ impl Water {
     pub fn is_deep(&self) -> bool {
         self.depth_m.is_infinite()
     }
+
+    /// Wavenumber (rad/m) of a linear wave of frequency `omega` (rad/s): w^2 = g k tanh(k h),
+    /// solved by Newton's method from the deep-water value; k = w^2/g in deep water.
+    pub fn wavenumber(&self, omega: f64) -> f64 {
+        let g = self.gravity_m_s2;
+        let k_deep = omega * omega / g;
+        if self.is_deep() || k_deep * self.depth_m > 20.0 {
+            return k_deep;
+        }
+        let h = self.depth_m;
+        // Start from k_deep / sqrt(tanh(k_deep h)) (exact in both limits), then Newton.
+        let mut k = k_deep / (k_deep * h).tanh().sqrt();
+        for _ in 0..50 {
+            let t = (k * h).tanh();
+            let f = g * k * t - omega * omega;
+            let df = g * t + g * k * h * (1.0 - t * t);
+            let dk = f / df;
+            k -= dk;
+            if dk.abs() < 1e-14 * k {
+                break;
+            }
+        }
+        k
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dispersion_relation_holds_in_deep_and_finite_depth() {
+        let deep = Water::default();
+        assert_eq!(deep.wavenumber(0.8), 0.64 / GRAVITY);
+        for &h in &[2.0, 10.0, 50.0] {
+            let w = Water::new(1025.0, h).unwrap();
+            for &omega in &[0.1, 0.5, 1.0, 3.0] {
+                let k = w.wavenumber(omega);
+                let lhs = GRAVITY * k * (k * h).tanh();
+                assert!((lhs - omega * omega).abs() < 1e-12 * omega * omega, "h {h} w {omega}");
+            }
+        }
+        // Shallow-water limit: k -> w / sqrt(g h).
+        let shallow = Water::new(1025.0, 0.5).unwrap();
+        let k = shallow.wavenumber(0.05);
+        assert!((k / (0.05 / (GRAVITY * 0.5).sqrt()) - 1.0).abs() < 1e-3);
+    }
+
+    #[test]
+    fn bad_water_is_rejected() {
+        assert!(Water::new(f64::NAN, 10.0).is_err());
+        assert!(Water::new(1025.0, -1.0).is_err());
+        assert!(Water::new(1025.0, f64::NAN).is_err());
+        assert!(Water::new(1025.0, f64::INFINITY).is_ok());
+    }
 }
