@@ -1,1 +1,1005 @@
-//! Waves: regular and irregular, long- and short-crested seas with seeded random phases; elevation and orbital kinematics in the ship frame.
+//! Waves: regular and irregular, long- and short-crested seas with seeded random phases;
+//! elevation and orbital kinematics in the frame of a ship moving at constant speed U.
+//!
+//! # Conventions (DESIGN.md, seakeeping notes section 5)
+//!
+//! * Ship frame: x forward, y to port, z up, origin midship on the calm waterline; it moves with
+//!   the mean speed U along +x, so a point fixed in the ship frame at `x` is at the earth-fixed
+//!   position `x + U t` (the two frames coincide at t = 0).
+//! * Heading beta of a component: the direction the waves travel, from +x towards +y
+//!   (0 = following, pi = head seas).
+//! * Component j has amplitude a_j, absolute frequency w_j, wavenumber k_j, heading b_j,
+//!   phase phi_j and its own signed encounter frequency w_e,j = w_j - k_j U cos b_j
+//!   (`hydrodynamics::encounter_frequency`). Its phase in the ship frame is
+//!   `psi_j = w_e,j t - k_j (x cos b_j + y sin b_j) + phi_j` and
+//!   `eta = R(t) sum_j a_j cos psi_j`, so `eta(0, 0, t) = R(t) sum_j a_j cos(w_e,j t + phi_j)`:
+//!   the complex elevation phasor of a component at the origin is `a_j e^{i(w_e,j t + phi_j)}`
+//!   (e^{+i w t} convention), which is exactly what excitation forces per unit amplitude
+//!   referred to the origin multiply.
+//! * Linear (Airy) kinematics, deep or finite depth h (velocity potential
+//!   `-(g a / w) cosh(k(z+h))/cosh(kh) sin psi`): horizontal velocity along the heading
+//!   `a w cosh(k(z+h))/sinh(kh) cos psi`, vertical `-a w sinh(k(z+h))/sinh(kh) sin psi`
+//!   (deep water: both factors are e^{kz}). They are written in the overflow-free form
+//!   `(e^{kz} +- e^{-k(z+2h)}) / (1 - e^{-2kh})`, valid from shallow to deep water.
+//! * Velocities are the water's own velocity (earth-fixed axes aligned with the ship frame), not
+//!   relative to the ship. The acceleration is the fluid acceleration, i.e. the time derivative
+//!   at a fixed earth point (linear theory: Du/Dt = du/dt), which uses the absolute frequency w,
+//!   not w_e. It includes the ramp rate term R'(t) u, so it is the exact time derivative of the
+//!   ramped velocity field.
+//! * Above the calm surface (z > 0) the kinematics are those at z = 0 (constant extension, no
+//!   Wheeler stretching); below the sea bed (z < -h) those at z = -h.
+//! * Start-up ramp: R(t) = 0.5 (1 - cos(pi t / T)) for 0 <= t < T, 1 for t >= T, 0 for t < 0
+//!   (the WEC-Sim cosine ramp); R is C1 and exactly 1 after T, so the steady sea is reached in
+//!   finite time. T = 0 means no ramp.
+//!
+//! # Irregular seas
+//!
+//! Spectra: Bretschneider / Pierson-Moskowitz `S = (5/16) Hs^2 wp^4 w^-5 exp(-(5/4)(wp/w)^4)` and
+//! JONSWAP `S = A_gamma S_PM gamma^r`, `r = exp(-(w - wp)^2 / (2 sigma^2 wp^2))`,
+//! sigma = 0.07 (w <= wp) / 0.09. `A_gamma` is computed exactly (numerically) so that
+//! 4 sqrt(m0) = Hs; the usual closed form `1 - 0.287 ln gamma` is available as
+//! [`jonswap_normalisation_approx`] for comparison (it is low by 0.6 % at gamma = 3.3 and
+//! up to about 1 % within gamma <= 7, see the tests).
+//!
+//! Discretisation (long- and short-crested): N equal-width bins over the band
+//! [w_lo, w_hi] that holds 99.6 % of the energy (0.2 % of the Pierson-Moskowitz energy cut off at
+//! each end; for JONSWAP the band holds at least as much, since `A_gamma <= 1` scales the tails
+//! down). Each component sits at a random frequency inside its bin (jitter, no periodic
+//! repetition of the sea) and carries the exact energy of its bin: a_j = sqrt(2 int_bin S dw),
+//! so the discrete m0 equals the band energy whatever N and the jitter. Phases are uniform in
+//! [0, 2 pi). All random numbers come from `ChaCha8Rng::seed_from_u64(seed)` through an explicit
+//! 53-bit conversion, and every transcendental function is the pure-Rust `libm`, so a seed gives
+//! the same sea bit for bit on every machine.
+//!
+//! Short-crested seas (cos-2s spreading, `D(u) = Gamma(s+1)/(2 sqrt(pi) Gamma(s+1/2))
+//! cos^{2s}(u/2)`, u = theta - theta0 in [-pi, pi]): single-summation method. Each frequency
+//! component gets one direction; the N directions are a stratified sample of D (direction of
+//! stratum m is the D-quantile at (m + v)/N, v uniform in [0, 1)), and strata are assigned to
+//! frequencies by a seeded random permutation. The directional energy therefore matches
+//! m0 D(theta) in expectation, the direction histogram matches D to within one component per
+//! stratum, and no two components share a frequency (no phase locking, ergodic sea).
+//!
+//! Cost: a [`WaveField`] precomputes everything at construction; every evaluation is O(N),
+//! independent of simulated time, with no growing buffers. For many points at one time, build
+//! [`WaveProbe`]s once (spatial phase and depth factors of a ship-fixed point) and a
+//! [`WaveTime`] per time step (one sin/cos per component); each probe then costs a few
+//! multiply-adds per component and no transcendental function.
+
+use crate::error::{finite, in_range, invalid, non_negative, positive, Result};
+use crate::hydrodynamics::encounter_frequency;
+use crate::water::Water;
+use num_complex::Complex64;
+use rand::{RngCore, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::f64::consts::PI;
+
+/// Default number of components of an irregular sea.
+pub const DEFAULT_COMPONENTS: usize = 200;
+/// Largest accepted number of components.
+pub const MAX_COMPONENTS: usize = 100_000;
+/// Largest accepted JONSWAP peak enhancement factor.
+pub const MAX_GAMMA: f64 = 20.0;
+/// Largest accepted cos-2s spreading exponent.
+pub const MAX_SPREADING: f64 = 1000.0;
+/// Energy fraction of the Pierson-Moskowitz spectrum cut off below and above the band.
+pub const BAND_TAIL_FRACTION: f64 = 0.002;
+/// JONSWAP spectral width below the peak.
+pub const JONSWAP_SIGMA_LOW: f64 = 0.07;
+/// JONSWAP spectral width above the peak.
+pub const JONSWAP_SIGMA_HIGH: f64 = 0.09;
+
+/// Half-width of the JONSWAP peak enhancement, in widths sigma: gamma^r - 1 < 1e-30 outside.
+const PEAK_HALF_WIDTH_SIGMAS: f64 = 12.0;
+/// Simpson panels on each side of the peak for the JONSWAP normalisation and moments.
+const PEAK_PANELS: usize = 2000;
+/// Simpson panels per frequency bin for the JONSWAP peak correction of a bin energy.
+const BIN_PANELS: usize = 16;
+/// Cells of the tabulated cumulative spreading distribution over [-pi, pi].
+const SPREADING_CELLS: usize = 8192;
+
+// ---------------------------------------------------------------------------------------------
+// Spectra
+// ---------------------------------------------------------------------------------------------
+
+/// A one-dimensional (frequency) wave spectrum S(w), w in rad/s, S in m^2 s/rad.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Spectrum {
+    /// Bretschneider / two-parameter Pierson-Moskowitz.
+    Bretschneider { hs_m: f64, tp_s: f64 },
+    /// JONSWAP; `gamma: None` takes the DNV-RP-C205 default from Hs and Tp.
+    Jonswap {
+        hs_m: f64,
+        tp_s: f64,
+        gamma: Option<f64>,
+    },
+}
+
+/// DNV-RP-C205 (3.5.5.5) default JONSWAP gamma: 5 for Tp/sqrt(Hs) <= 3.6,
+/// exp(5.75 - 1.15 Tp/sqrt(Hs)) up to 5, 1 above. Hs = 0 gives 1.
+pub fn dnv_default_gamma(hs_m: f64, tp_s: f64) -> f64 {
+    if !(hs_m > 0.0) {
+        return 1.0;
+    }
+    let phi = tp_s / libm::sqrt(hs_m);
+    if phi <= 3.6 {
+        5.0
+    } else if phi < 5.0 {
+        libm::exp(5.75 - 1.15 * phi)
+    } else {
+        1.0
+    }
+}
+
+/// The closed-form JONSWAP normalisation factor 1 - 0.287 ln(gamma) (DNV-RP-C205 3.5.5.3).
+pub fn jonswap_normalisation_approx(gamma: f64) -> f64 {
+    1.0 - 0.287 * libm::log(gamma)
+}
+
+/// Pierson-Moskowitz density with significant height `hs` and peak frequency `wp`.
+fn pm_density(hs: f64, wp: f64, w: f64) -> f64 {
+    if !(w > 0.0) {
+        return 0.0;
+    }
+    let x = wp / w;
+    let x4 = x * x * x * x;
+    5.0 / 16.0 * hs * hs * x4 / w * libm::exp(-1.25 * x4)
+}
+
+/// Exponent 1.25 (wp/w)^4 of the Pierson-Moskowitz cumulative distribution
+/// F(w) = exp(-1.25 (wp/w)^4) (F = energy fraction below w).
+fn pm_cdf_exponent(wp: f64, w: f64) -> f64 {
+    let x = wp / w;
+    1.25 * x * x * x * x
+}
+
+/// Frequency below which the Pierson-Moskowitz spectrum holds the energy fraction `f`.
+fn pm_quantile(wp: f64, f: f64) -> f64 {
+    wp * libm::pow(1.25 / -libm::log(f), 0.25)
+}
+
+/// Energy fraction of the Pierson-Moskowitz spectrum between `a < b`, without cancellation.
+fn pm_fraction_between(wp: f64, a: f64, b: f64) -> f64 {
+    let ca = pm_cdf_exponent(wp, a);
+    let cb = pm_cdf_exponent(wp, b);
+    // exp(-cb) - exp(-ca) = exp(-cb) (1 - exp(cb - ca)), cb < ca.
+    libm::exp(-cb) * -libm::expm1(cb - ca)
+}
+
+/// JONSWAP peak-enhancement exponent r(w).
+fn jonswap_r(wp: f64, w: f64) -> f64 {
+    let sigma = if w <= wp {
+        JONSWAP_SIGMA_LOW
+    } else {
+        JONSWAP_SIGMA_HIGH
+    };
+    let d = (w - wp) / (sigma * wp);
+    libm::exp(-0.5 * d * d)
+}
+
+/// gamma^r(w) - 1, accurate for small r.
+fn jonswap_excess(gamma: f64, wp: f64, w: f64) -> f64 {
+    libm::expm1(jonswap_r(wp, w) * libm::log(gamma))
+}
+
+/// Composite Simpson rule of `f` over [a, b] with `panels` (made even) panels.
+fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64, panels: usize) -> f64 {
+    let n = panels.max(2) + panels % 2;
+    let h = (b - a) / n as f64;
+    let mut sum = f(a) + f(b);
+    for i in 1..n {
+        let weight = if i % 2 == 1 { 4.0 } else { 2.0 };
+        sum += weight * f(a + i as f64 * h);
+    }
+    sum * h / 3.0
+}
+
+/// Interval outside which the JONSWAP peak enhancement is negligible (gamma^r - 1 < 1e-30).
+fn peak_interval(wp: f64) -> (f64, f64) {
+    (
+        wp * (1.0 - PEAK_HALF_WIDTH_SIGMAS * JONSWAP_SIGMA_LOW),
+        wp * (1.0 + PEAK_HALF_WIDTH_SIGMAS * JONSWAP_SIGMA_HIGH),
+    )
+}
+
+/// int w^n S_PM(w) (gamma^r - 1) dw over the peak interval (split at wp, where r has a kink
+/// in its second derivative), for a unit-Hs PM spectrum.
+fn peak_excess_moment(gamma: f64, wp: f64, n: i32) -> f64 {
+    let (lo, hi) = peak_interval(wp);
+    let f = |w: f64| libm::pow(w, n as f64) * pm_density(1.0, wp, w) * jonswap_excess(gamma, wp, w);
+    simpson(f, lo, wp, PEAK_PANELS) + simpson(f, wp, hi, PEAK_PANELS)
+}
+
+/// Analytic spectral moment m_n = int w^n S_PM dw = (Hs^2/16) wp^n 1.25^{n/4} Gamma(1 - n/4)
+/// (finite for n < 4).
+fn pm_moment(hs: f64, wp: f64, n: i32) -> f64 {
+    if n >= 4 {
+        return f64::INFINITY;
+    }
+    let nf = n as f64;
+    hs * hs / 16.0 * libm::pow(wp, nf) * libm::pow(1.25, nf / 4.0) * libm::tgamma(1.0 - nf / 4.0)
+}
+
+impl Spectrum {
+    /// Check Hs, Tp and gamma; names "wave.Hs", "wave.Tp", "wave.gamma".
+    pub fn validate(&self) -> Result<()> {
+        let (hs, tp) = self.hs_tp();
+        non_negative("wave.Hs", hs)?;
+        positive("wave.Tp", tp)?;
+        if let Spectrum::Jonswap {
+            gamma: Some(gamma), ..
+        } = *self
+        {
+            in_range("wave.gamma", gamma, 1.0, MAX_GAMMA)?;
+        }
+        Ok(())
+    }
+
+    fn hs_tp(&self) -> (f64, f64) {
+        match *self {
+            Spectrum::Bretschneider { hs_m, tp_s } => (hs_m, tp_s),
+            Spectrum::Jonswap { hs_m, tp_s, .. } => (hs_m, tp_s),
+        }
+    }
+
+    /// Significant wave height (m).
+    pub fn significant_height(&self) -> f64 {
+        self.hs_tp().0
+    }
+
+    /// Peak frequency wp = 2 pi / Tp (rad/s).
+    pub fn peak_frequency(&self) -> f64 {
+        2.0 * PI / self.hs_tp().1
+    }
+
+    /// Peak enhancement factor in use (1 for Bretschneider, the DNV default when not given).
+    pub fn gamma(&self) -> f64 {
+        match *self {
+            Spectrum::Bretschneider { .. } => 1.0,
+            Spectrum::Jonswap {
+                hs_m, tp_s, gamma, ..
+            } => gamma.unwrap_or_else(|| dnv_default_gamma(hs_m, tp_s)),
+        }
+    }
+
+    /// Normalisation factor A_gamma with 4 sqrt(m0) = Hs, computed by quadrature
+    /// (1 for Bretschneider).
+    pub fn normalisation(&self) -> f64 {
+        let gamma = self.gamma();
+        if gamma == 1.0 {
+            return 1.0;
+        }
+        let wp = self.peak_frequency();
+        // m0 of gamma^r S_PM for Hs = 1 is 1/16 + excess.
+        let m0_pm = 1.0 / 16.0;
+        m0_pm / (m0_pm + peak_excess_moment(gamma, wp, 0))
+    }
+
+    /// Spectral density S(w) (m^2 s/rad); 0 for w <= 0. (Computes the JONSWAP normalisation on
+    /// every call: for many values use `density_fn`.)
+    pub fn density(&self, omega: f64) -> f64 {
+        self.prepared().density(omega)
+    }
+
+    /// S(w) as a closure with the normalisation computed once.
+    pub fn density_fn(&self) -> impl Fn(f64) -> f64 {
+        let p = self.prepared();
+        move |w| p.density(w)
+    }
+
+    /// Spectral moment m_n = int_0^inf w^n S(w) dw; +infinity for n >= 4 (w^-5 tail).
+    /// Analytic for Bretschneider; for JONSWAP the analytic PM moment plus the quadrature of
+    /// the peak enhancement, times A_gamma.
+    pub fn moment(&self, n: i32) -> f64 {
+        let p = self.prepared();
+        let pm = pm_moment(p.hs, p.wp, n);
+        if p.gamma == 1.0 || !pm.is_finite() {
+            return pm;
+        }
+        p.norm * (pm + p.hs * p.hs * peak_excess_moment(p.gamma, p.wp, n))
+    }
+
+    /// Energy int_a^b S dw between 0 < a < b.
+    pub fn energy_between(&self, a: f64, b: f64) -> f64 {
+        self.prepared().energy_between(a, b)
+    }
+
+    fn prepared(&self) -> Prepared {
+        let (hs, _) = self.hs_tp();
+        Prepared {
+            hs,
+            wp: self.peak_frequency(),
+            gamma: self.gamma(),
+            norm: self.normalisation(),
+        }
+    }
+
+    /// Frequency band [w_lo, w_hi] of the discretisation (0.2 % of the PM energy cut off at
+    /// each end).
+    pub fn band(&self) -> (f64, f64) {
+        let wp = self.peak_frequency();
+        (
+            pm_quantile(wp, BAND_TAIL_FRACTION),
+            pm_quantile(wp, 1.0 - BAND_TAIL_FRACTION),
+        )
+    }
+}
+
+/// A spectrum with its normalisation computed once.
+#[derive(Debug, Clone, Copy)]
+struct Prepared {
+    hs: f64,
+    wp: f64,
+    gamma: f64,
+    norm: f64,
+}
+
+impl Prepared {
+    fn density(&self, omega: f64) -> f64 {
+        let pm = pm_density(self.hs, self.wp, omega);
+        if self.gamma == 1.0 {
+            pm
+        } else {
+            self.norm * pm * libm::pow(self.gamma, jonswap_r(self.wp, omega))
+        }
+    }
+
+    fn energy_between(&self, a: f64, b: f64) -> f64 {
+        let (hs, wp, gamma) = (self.hs, self.wp, self.gamma);
+        let pm = hs * hs / 16.0 * pm_fraction_between(wp, a, b);
+        if gamma == 1.0 {
+            return pm;
+        }
+        let (lo, hi) = peak_interval(wp);
+        let (ca, cb) = (a.max(lo), b.min(hi));
+        let excess = if cb > ca {
+            let f = |w: f64| pm_density(hs, wp, w) * jonswap_excess(gamma, wp, w);
+            if ca < wp && wp < cb {
+                simpson(f, ca, wp, BIN_PANELS) + simpson(f, wp, cb, BIN_PANELS)
+            } else {
+                simpson(f, ca, cb, BIN_PANELS)
+            }
+        } else {
+            0.0
+        };
+        self.norm * (pm + excess)
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Directional spreading
+// ---------------------------------------------------------------------------------------------
+
+/// cos-2s spreading density D(u) = Gamma(s+1)/(2 sqrt(pi) Gamma(s+1/2)) cos^{2s}(u/2), with
+/// u = theta - theta0 in [-pi, pi] (0 outside); it integrates to 1 over [-pi, pi].
+pub fn spreading_density(s: f64, u: f64) -> f64 {
+    if !(u.abs() <= PI) {
+        return 0.0;
+    }
+    let norm = libm::exp(libm::lgamma(s + 1.0) - libm::lgamma(s + 0.5)) / (2.0 * libm::sqrt(PI));
+    norm * libm::pow(libm::cos(0.5 * u).max(0.0), 2.0 * s)
+}
+
+/// Tabulated cumulative distribution of the spreading density, for quantiles.
+struct SpreadingTable {
+    u: Vec<f64>,
+    cdf: Vec<f64>,
+}
+
+impl SpreadingTable {
+    fn new(s: f64) -> Self {
+        let n = SPREADING_CELLS;
+        let h = 2.0 * PI / n as f64;
+        let u: Vec<f64> = (0..=n).map(|i| -PI + i as f64 * h).collect();
+        let mut cdf = Vec::with_capacity(n + 1);
+        cdf.push(0.0);
+        let mut acc = 0.0;
+        for i in 0..n {
+            // Simpson on each cell.
+            let (a, b) = (u[i], u[i + 1]);
+            let m = 0.5 * (a + b);
+            acc += h / 6.0
+                * (spreading_density(s, a) + 4.0 * spreading_density(s, m) + spreading_density(s, b));
+            cdf.push(acc);
+        }
+        let total = acc;
+        for c in cdf.iter_mut() {
+            *c /= total;
+        }
+        Self { u, cdf }
+    }
+
+    /// u with F(u) = p, p in [0, 1] (linear inside a cell).
+    fn quantile(&self, p: f64) -> f64 {
+        let i = self.cdf.partition_point(|&c| c < p).clamp(1, self.cdf.len() - 1);
+        let (c0, c1) = (self.cdf[i - 1], self.cdf[i]);
+        let t = if c1 > c0 { (p - c0) / (c1 - c0) } else { 0.5 };
+        self.u[i - 1] + t * (self.u[i] - self.u[i - 1])
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Dispersion
+// ---------------------------------------------------------------------------------------------
+
+/// Wavenumber k (rad/m) of frequency `omega` (rad/s): deep water k = w^2/g; finite depth h the
+/// root of w^2 = g k tanh(k h), by safeguarded Newton on y tanh y = w^2 h / g (y = k h) from
+/// Guo's (2002) explicit approximation, inside the bracket max(x, sqrt x) <= y <= x/tanh(that).
+pub fn wavenumber(omega: f64, water: &Water) -> Result<f64> {
+    positive("wave.omega", omega)?;
+    validate_water(water)?;
+    Ok(wavenumber_unchecked(omega, water.gravity_m_s2, water.depth_m))
+}
+
+fn wavenumber_unchecked(omega: f64, g: f64, depth: f64) -> f64 {
+    let k_deep = omega * omega / g;
+    if depth.is_infinite() {
+        return k_deep;
+    }
+    let x = k_deep * depth;
+    if x > 40.0 {
+        // tanh(40) = 1 to 35 digits.
+        return k_deep;
+    }
+    let mut lo = x.max(libm::sqrt(x));
+    let mut hi = x / libm::tanh(lo);
+    let mut y = x * libm::pow(-libm::expm1(-libm::pow(x, 1.25)), -0.4);
+    if !(y > lo && y < hi) {
+        y = 0.5 * (lo + hi);
+    }
+    for _ in 0..100 {
+        let t = libm::tanh(y);
+        let f = y * t - x;
+        if f > 0.0 {
+            hi = y;
+        } else {
+            lo = y;
+        }
+        let df = t + y * (1.0 - t * t);
+        let mut next = y - f / df;
+        if !(next > lo && next < hi) {
+            next = 0.5 * (lo + hi);
+        }
+        let step = (next - y).abs();
+        y = next;
+        if step <= 4.0 * f64::EPSILON * y || hi - lo <= 4.0 * f64::EPSILON * y {
+            break;
+        }
+    }
+    y / depth
+}
+
+fn validate_water(water: &Water) -> Result<()> {
+    positive("water.gravity", water.gravity_m_s2)?;
+    if !(water.depth_m > 0.0) {
+        return Err(invalid(
+            "water.depth",
+            water.depth_m,
+            "must be > 0 (use infinity for deep water)",
+        ));
+    }
+    Ok(())
+}
+
+// ---------------------------------------------------------------------------------------------
+// Sea states and components
+// ---------------------------------------------------------------------------------------------
+
+/// The sea a ship sails in.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SeaState {
+    Calm,
+    /// One regular wave of amplitude a (m), period T (s, absolute), heading (rad), phase 0:
+    /// eta(0, 0, t) = a cos(w_e t).
+    Regular {
+        amplitude_m: f64,
+        period_s: f64,
+        heading_rad: f64,
+    },
+    /// Long-crested irregular sea: all components travel along `heading_rad`.
+    LongCrested {
+        spectrum: Spectrum,
+        heading_rad: f64,
+        components: usize,
+        seed: u64,
+    },
+    /// Short-crested irregular sea: cos-2s spreading of exponent `spreading_s` about the mean
+    /// direction `heading_rad`.
+    ShortCrested {
+        spectrum: Spectrum,
+        heading_rad: f64,
+        spreading_s: f64,
+        components: usize,
+        seed: u64,
+    },
+}
+
+/// One regular wave of the sum, in the ship frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WaveComponent {
+    pub amplitude_m: f64,
+    /// Absolute frequency (rad/s).
+    pub omega_rad_s: f64,
+    pub wavenumber_rad_m: f64,
+    /// Direction of travel (rad, from +x towards +y).
+    pub heading_rad: f64,
+    /// Phase at the ship-frame origin at t = 0 (rad).
+    pub phase_rad: f64,
+    /// Signed encounter frequency w - k U cos(heading) (rad/s).
+    pub omega_encounter_rad_s: f64,
+}
+
+/// Uniform number in [0, 1) from the top 53 bits of one ChaCha output (explicit, so that the
+/// stream does not depend on a `rand` version's float conversion).
+fn unit_uniform(rng: &mut ChaCha8Rng) -> f64 {
+    (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+}
+
+/// Uniform integer in [0, n) by the multiply-high method (bias < n / 2^64).
+fn uniform_index(rng: &mut ChaCha8Rng, n: usize) -> usize {
+    ((rng.next_u64() as u128 * n as u128) >> 64) as usize
+}
+
+fn validate_components(components: usize) -> Result<()> {
+    if components == 0 || components > MAX_COMPONENTS {
+        return Err(invalid(
+            "wave.components",
+            components as f64,
+            &format!("must be in [1, {MAX_COMPONENTS}]"),
+        ));
+    }
+    Ok(())
+}
+
+/// (frequency, amplitude, phase) of the jittered equal-width discretisation of `spectrum`.
+fn discretise(spectrum: &Spectrum, n: usize, rng: &mut ChaCha8Rng) -> Vec<(f64, f64, f64)> {
+    let (w_lo, w_hi) = spectrum.band();
+    let prepared = spectrum.prepared();
+    let dw = (w_hi - w_lo) / n as f64;
+    (0..n)
+        .map(|j| {
+            let a = w_lo + j as f64 * dw;
+            let b = if j + 1 == n { w_hi } else { a + dw };
+            let jitter = unit_uniform(rng);
+            let phase = 2.0 * PI * unit_uniform(rng);
+            let omega = a + jitter * (b - a);
+            let amplitude = libm::sqrt(2.0 * prepared.energy_between(a, b));
+            (omega, amplitude, phase)
+        })
+        .collect()
+}
+
+/// Directions (relative to the mean) of a stratified sample of the spreading distribution,
+/// assigned to the `n` components by a random permutation.
+fn spread_directions(s: f64, n: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
+    let table = SpreadingTable::new(s);
+    let mut strata: Vec<usize> = (0..n).collect();
+    // Fisher-Yates.
+    for i in (1..n).rev() {
+        let j = uniform_index(rng, i + 1);
+        strata.swap(i, j);
+    }
+    strata
+        .iter()
+        .map(|&m| table.quantile((m as f64 + unit_uniform(rng)) / n as f64))
+        .collect()
+}
+
+impl SeaState {
+    /// Check the parameters; errors name "wave.amplitude", "wave.period", "wave.heading",
+    /// "wave.Hs", "wave.Tp", "wave.gamma", "wave.components", "wave.spreading".
+    pub fn validate(&self) -> Result<()> {
+        match *self {
+            SeaState::Calm => Ok(()),
+            SeaState::Regular {
+                amplitude_m,
+                period_s,
+                heading_rad,
+            } => {
+                non_negative("wave.amplitude", amplitude_m)?;
+                positive("wave.period", period_s)?;
+                finite("wave.heading", heading_rad)?;
+                Ok(())
+            }
+            SeaState::LongCrested {
+                spectrum,
+                heading_rad,
+                components,
+                ..
+            } => {
+                spectrum.validate()?;
+                finite("wave.heading", heading_rad)?;
+                validate_components(components)
+            }
+            SeaState::ShortCrested {
+                spectrum,
+                heading_rad,
+                spreading_s,
+                components,
+                ..
+            } => {
+                spectrum.validate()?;
+                finite("wave.heading", heading_rad)?;
+                in_range("wave.spreading", spreading_s, 0.0, MAX_SPREADING)?;
+                validate_components(components)
+            }
+        }
+    }
+
+    /// (absolute frequency, amplitude, heading, phase) of every component.
+    fn raw_components(&self) -> Vec<(f64, f64, f64, f64)> {
+        match *self {
+            SeaState::Calm => Vec::new(),
+            SeaState::Regular {
+                amplitude_m,
+                period_s,
+                heading_rad,
+            } => vec![(2.0 * PI / period_s, amplitude_m, heading_rad, 0.0)],
+            SeaState::LongCrested {
+                spectrum,
+                heading_rad,
+                components,
+                seed,
+            } => {
+                let mut rng = ChaCha8Rng::seed_from_u64(seed);
+                discretise(&spectrum, components, &mut rng)
+                    .into_iter()
+                    .map(|(w, a, p)| (w, a, heading_rad, p))
+                    .collect()
+            }
+            SeaState::ShortCrested {
+                spectrum,
+                heading_rad,
+                spreading_s,
+                components,
+                seed,
+            } => {
+                let mut rng = ChaCha8Rng::seed_from_u64(seed);
+                let lines = discretise(&spectrum, components, &mut rng);
+                let dirs = spread_directions(spreading_s, components, &mut rng);
+                lines
+                    .into_iter()
+                    .zip(dirs)
+                    .map(|((w, a, p), u)| (w, a, heading_rad + u, p))
+                    .collect()
+            }
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Start-up ramp
+// ---------------------------------------------------------------------------------------------
+
+/// Cosine start-up ramp R(t) and its rate R'(t) for ramp time `t_ramp` (0 = no ramp).
+fn ramp_and_rate(t_ramp: f64, t: f64) -> (f64, f64) {
+    if t_ramp <= 0.0 || t >= t_ramp {
+        (1.0, 0.0)
+    } else if t <= 0.0 {
+        (0.0, 0.0)
+    } else {
+        let (s, c) = libm::sincos(PI * t / t_ramp);
+        (0.5 * (1.0 - c), 0.5 * PI / t_ramp * s)
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Wave field
+// ---------------------------------------------------------------------------------------------
+
+/// Elevation and orbital kinematics at one point and time.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WaveKinematics {
+    /// Free-surface elevation above the calm level at the point's (x, y) (m).
+    pub elevation_m: f64,
+    /// Water velocity (earth-fixed, axes of the ship frame) (m/s).
+    pub velocity_m_s: [f64; 3],
+    /// Water acceleration (time derivative at a fixed earth point, incl. ramp rate) (m/s^2).
+    pub acceleration_m_s2: [f64; 3],
+}
+
+/// Per-component constants of the evaluation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Line {
+    amplitude: f64,
+    omega: f64,
+    k: f64,
+    kx: f64,
+    ky: f64,
+    cos_heading: f64,
+    sin_heading: f64,
+    omega_e: f64,
+    phase: f64,
+}
+
+/// A seaway in the ship frame, fully precomputed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WaveField {
+    components: Vec<WaveComponent>,
+    lines: Vec<Line>,
+    depth_m: f64,
+    speed_m_s: f64,
+    ramp_time_s: f64,
+}
+
+/// Time factors of every component at one time: shared by all points.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct WaveTime {
+    time_s: f64,
+    ramp: f64,
+    ramp_rate: f64,
+    phasors: Vec<Complex64>,
+}
+
+impl WaveTime {
+    pub fn time_s(&self) -> f64 {
+        self.time_s
+    }
+    /// Ramp R(t).
+    pub fn ramp(&self) -> f64 {
+        self.ramp
+    }
+    /// Ramp rate R'(t) (1/s).
+    pub fn ramp_rate(&self) -> f64 {
+        self.ramp_rate
+    }
+    /// Unramped elevation phasors at the origin a_j e^{i(w_e,j t + phi_j)}:
+    /// eta(0, 0, t) = R(t) sum_j Re(phasor_j).
+    pub fn phasors(&self) -> &[Complex64] {
+        &self.phasors
+    }
+}
+
+/// A point fixed in the ship frame with its precomputed spatial factors.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WaveProbe {
+    position: [f64; 3],
+    /// Per component: e^{-i k (x cos b + y sin b)}, w ch(z), w sh(z).
+    factors: Vec<(Complex64, f64, f64)>,
+}
+
+impl WaveProbe {
+    pub fn position(&self) -> [f64; 3] {
+        self.position
+    }
+}
+
+/// Depth factors (cosh(k(z+h))/sinh(kh), sinh(k(z+h))/sinh(kh)) in overflow-free form; the
+/// deep-water limit is (e^{kz}, e^{kz}). `z` must already be clamped to [-h, 0].
+fn depth_factors(k: f64, z: f64, depth: f64) -> (f64, f64) {
+    let e1 = libm::exp(k * z);
+    if depth.is_infinite() {
+        return (e1, e1);
+    }
+    let e2 = libm::exp(-k * (z + 2.0 * depth));
+    let d = -libm::expm1(-2.0 * k * depth);
+    ((e1 + e2) / d, (e1 - e2) / d)
+}
+
+impl WaveField {
+    /// Build the field of `sea` for water `water`, ship speed U = `speed_m_s` and start-up ramp
+    /// time `ramp_time_s` (0 = none). Errors name the offending parameter.
+    pub fn new(sea: &SeaState, water: &Water, speed_m_s: f64, ramp_time_s: f64) -> Result<Self> {
+        sea.validate()?;
+        validate_water(water)?;
+        finite("ship.speed", speed_m_s)?;
+        non_negative("wave.rampTime", ramp_time_s)?;
+        let (g, depth) = (water.gravity_m_s2, water.depth_m);
+        let components: Vec<WaveComponent> = sea
+            .raw_components()
+            .into_iter()
+            .map(|(omega, amplitude, heading, phase)| {
+                let k = wavenumber_unchecked(omega, g, depth);
+                WaveComponent {
+                    amplitude_m: amplitude,
+                    omega_rad_s: omega,
+                    wavenumber_rad_m: k,
+                    heading_rad: heading,
+                    phase_rad: phase,
+                    omega_encounter_rad_s: encounter_frequency(omega, k, speed_m_s, heading),
+                }
+            })
+            .collect();
+        let lines = components
+            .iter()
+            .map(|c| {
+                let (sin_h, cos_h) = libm::sincos(c.heading_rad);
+                Line {
+                    amplitude: c.amplitude_m,
+                    omega: c.omega_rad_s,
+                    k: c.wavenumber_rad_m,
+                    kx: c.wavenumber_rad_m * cos_h,
+                    ky: c.wavenumber_rad_m * sin_h,
+                    cos_heading: cos_h,
+                    sin_heading: sin_h,
+                    omega_e: c.omega_encounter_rad_s,
+                    phase: c.phase_rad,
+                }
+            })
+            .collect();
+        Ok(Self {
+            components,
+            lines,
+            depth_m: depth,
+            speed_m_s,
+            ramp_time_s,
+        })
+    }
+
+    pub fn components(&self) -> &[WaveComponent] {
+        &self.components
+    }
+
+    pub fn speed_m_s(&self) -> f64 {
+        self.speed_m_s
+    }
+
+    pub fn ramp_time_s(&self) -> f64 {
+        self.ramp_time_s
+    }
+
+    /// Start-up ramp R(t) in [0, 1].
+    pub fn ramp(&self, t: f64) -> f64 {
+        ramp_and_rate(self.ramp_time_s, t).0
+    }
+
+    /// Ramp rate R'(t) (1/s).
+    pub fn ramp_rate(&self, t: f64) -> f64 {
+        ramp_and_rate(self.ramp_time_s, t).1
+    }
+
+    /// Discrete spectral moment sum_j (a_j^2 / 2) w_j^n of the components.
+    pub fn discrete_moment(&self, n: i32) -> f64 {
+        self.components
+            .iter()
+            .map(|c| 0.5 * c.amplitude_m * c.amplitude_m * libm::pow(c.omega_rad_s, n as f64))
+            .sum()
+    }
+
+    fn clamp_depth(&self, z: f64) -> f64 {
+        z.min(0.0).max(-self.depth_m)
+    }
+
+    /// Free-surface elevation (m) at ship-frame (x, y) and time t.
+    pub fn elevation(&self, x: f64, y: f64, t: f64) -> f64 {
+        let ramp = self.ramp(t);
+        if ramp == 0.0 {
+            return 0.0;
+        }
+        let sum: f64 = self
+            .lines
+            .iter()
+            .map(|l| l.amplitude * libm::cos(l.omega_e * t - (l.kx * x + l.ky * y) + l.phase))
+            .sum();
+        ramp * sum
+    }
+
+    /// Elevation and orbital kinematics at ship-frame point (x, y, z) and time t.
+    pub fn kinematics(&self, x: f64, y: f64, z: f64, t: f64) -> WaveKinematics {
+        let (ramp, rate) = ramp_and_rate(self.ramp_time_s, t);
+        let z = self.clamp_depth(z);
+        let mut eta = 0.0;
+        let (mut uh_x, mut uh_y, mut uz) = (0.0, 0.0, 0.0);
+        let (mut ah_x, mut ah_y, mut az) = (0.0, 0.0, 0.0);
+        for l in &self.lines {
+            let psi = l.omega_e * t - (l.kx * x + l.ky * y) + l.phase;
+            let (s, c) = libm::sincos(psi);
+            let (ch, sh) = depth_factors(l.k, z, self.depth_m);
+            let aw = l.amplitude * l.omega;
+            eta += l.amplitude * c;
+            let uh = aw * ch * c;
+            let ah = -aw * l.omega * ch * s;
+            uh_x += uh * l.cos_heading;
+            uh_y += uh * l.sin_heading;
+            uz -= aw * sh * s;
+            ah_x += ah * l.cos_heading;
+            ah_y += ah * l.sin_heading;
+            az -= aw * l.omega * sh * c;
+        }
+        let u = [uh_x, uh_y, uz];
+        let a = [ah_x, ah_y, az];
+        WaveKinematics {
+            elevation_m: ramp * eta,
+            velocity_m_s: u.map(|v| ramp * v),
+            acceleration_m_s2: [0, 1, 2].map(|i| ramp * a[i] + rate * u[i]),
+        }
+    }
+
+    /// Time factors at time t (allocates; see `update_time` to reuse a buffer).
+    pub fn time(&self, t: f64) -> WaveTime {
+        let mut wt = WaveTime::default();
+        self.update_time(t, &mut wt);
+        wt
+    }
+
+    /// Refill `wt` with the time factors at t: one sin/cos per component, no allocation once
+    /// `wt` has been filled by this field.
+    pub fn update_time(&self, t: f64, wt: &mut WaveTime) {
+        let (ramp, rate) = ramp_and_rate(self.ramp_time_s, t);
+        wt.time_s = t;
+        wt.ramp = ramp;
+        wt.ramp_rate = rate;
+        wt.phasors.clear();
+        wt.phasors.extend(self.lines.iter().map(|l| {
+            let (s, c) = libm::sincos(l.omega_e * t + l.phase);
+            Complex64::new(l.amplitude * c, l.amplitude * s)
+        }));
+    }
+
+    /// Write the ramped elevation phasors R(t) a_j e^{i(w_e,j t + phi_j)} into `out` (as many as
+    /// fit): eta(0, 0, t) = sum_j Re(out_j), and a force with per-unit-amplitude transfer
+    /// functions X_j referred to the origin is Re(sum_j X_j out_j).
+    pub fn elevation_phasors(&self, t: f64, out: &mut [Complex64]) {
+        let ramp = self.ramp(t);
+        for (o, l) in out.iter_mut().zip(&self.lines) {
+            let (s, c) = libm::sincos(l.omega_e * t + l.phase);
+            *o = Complex64::new(ramp * l.amplitude * c, ramp * l.amplitude * s);
+        }
+    }
+
+    /// Precompute the spatial factors of the ship-fixed point (x, y, z).
+    pub fn probe(&self, x: f64, y: f64, z: f64) -> WaveProbe {
+        let zc = self.clamp_depth(z);
+        let factors = self
+            .lines
+            .iter()
+            .map(|l| {
+                let (s, c) = libm::sincos(l.kx * x + l.ky * y);
+                let (ch, sh) = depth_factors(l.k, zc, self.depth_m);
+                (Complex64::new(c, -s), l.omega * ch, l.omega * sh)
+            })
+            .collect();
+        WaveProbe {
+            position: [x, y, z],
+            factors,
+        }
+    }
+
+    /// Kinematics at a probe of this field at the time of `wt` (same result as `kinematics`
+    /// up to rounding; no transcendental function).
+    pub fn probe_kinematics(&self, probe: &WaveProbe, wt: &WaveTime) -> WaveKinematics {
+        let mut eta = 0.0;
+        let (mut uh_x, mut uh_y, mut uz) = (0.0, 0.0, 0.0);
+        let (mut ah_x, mut ah_y, mut az) = (0.0, 0.0, 0.0);
+        for ((l, p), &(e, wch, wsh)) in self.lines.iter().zip(&wt.phasors).zip(&probe.factors) {
+            // q = a e^{i psi}.
+            let q_re = p.re * e.re - p.im * e.im;
+            let q_im = p.re * e.im + p.im * e.re;
+            eta += q_re;
+            let uh = wch * q_re;
+            let ah = -l.omega * wch * q_im;
+            uh_x += uh * l.cos_heading;
+            uh_y += uh * l.sin_heading;
+            uz -= wsh * q_im;
+            ah_x += ah * l.cos_heading;
+            ah_y += ah * l.sin_heading;
+            az -= l.omega * wsh * q_re;
+        }
+        let (ramp, rate) = (wt.ramp, wt.ramp_rate);
+        let u = [uh_x, uh_y, uz];
+        let a = [ah_x, ah_y, az];
+        WaveKinematics {
+            elevation_m: ramp * eta,
+            velocity_m_s: u.map(|v| ramp * v),
+            acceleration_m_s2: [0, 1, 2].map(|i| ramp * a[i] + rate * u[i]),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn simpson_is_exact_for_cubics() {
+        let v = simpson(|x| x * x * x - 2.0 * x, 0.0, 2.0, 2);
+        assert!((v - 0.0).abs() < 1e-14);
+    }
+
+    #[test]
+    fn spreading_quantiles_invert_the_table() {
+        let t = SpreadingTable::new(4.0);
+        assert!(t.quantile(0.5).abs() < 1e-9);
+        assert!((t.quantile(0.0) + PI).abs() < 1e-9);
+        assert!((t.quantile(1.0) - PI).abs() < 1e-9);
+    }
+}
