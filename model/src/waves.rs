@@ -38,8 +38,9 @@
 //! JONSWAP `S = A_gamma S_PM gamma^r`, `r = exp(-(w - wp)^2 / (2 sigma^2 wp^2))`,
 //! sigma = 0.07 (w <= wp) / 0.09. `A_gamma` is computed exactly (numerically) so that
 //! 4 sqrt(m0) = Hs; the usual closed form `1 - 0.287 ln gamma` is available as
-//! [`jonswap_normalisation_approx`] for comparison (it is low by 0.6 % at gamma = 3.3 and
-//! up to about 1 % within gamma <= 7, see the tests).
+//! [`jonswap_normalisation_approx`] for comparison (measured: within 0.35 % of the exact factor
+//! for 1 <= gamma <= 5, +0.24 % at gamma = 3.3, but 1.75 % low at gamma = 7 and 6.9 % low at
+//! gamma = 10).
 //!
 //! Discretisation (long- and short-crested): N equal-width bins over the band
 //! [w_lo, w_hi] that holds 99.6 % of the energy (0.2 % of the Pierson-Moskowitz energy cut off at
@@ -52,12 +53,13 @@
 //! the same sea bit for bit on every machine.
 //!
 //! Short-crested seas (cos-2s spreading, `D(u) = Gamma(s+1)/(2 sqrt(pi) Gamma(s+1/2))
-//! cos^{2s}(u/2)`, u = theta - theta0 in [-pi, pi]): single-summation method. Each frequency
-//! component gets one direction; the N directions are a stratified sample of D (direction of
-//! stratum m is the D-quantile at (m + v)/N, v uniform in [0, 1)), and strata are assigned to
-//! frequencies by a seeded random permutation. The directional energy therefore matches
-//! m0 D(theta) in expectation, the direction histogram matches D to within one component per
-//! stratum, and no two components share a frequency (no phase locking, ergodic sea).
+//! cos^{2s}(u/2)`, u = theta - theta0 in [-pi, pi]): single-summation method, each frequency
+//! component gets one direction. Directions are stratified by energy: in a seeded random order,
+//! component j takes the next slice of the cumulative distribution of D, as wide as its share
+//! e_j of m0, and sits at the D-quantile of a random point of its slice. The energy in any
+//! sector of directions then equals m0 int_sector D to within 2 max_j e_j (not only in
+//! expectation), no two components share a frequency (no phase locking, ergodic sea), and the
+//! frequency-direction association is random.
 //!
 //! Cost: a [`WaveField`] precomputes everything at construction; every evaluation is O(N),
 //! independent of simulated time, with no growing buffers. For many points at one time, build
@@ -568,20 +570,33 @@ fn discretise(spectrum: &Spectrum, n: usize, rng: &mut ChaCha8Rng) -> Vec<(f64, 
         .collect()
 }
 
-/// Directions (relative to the mean) of a stratified sample of the spreading distribution,
-/// assigned to the `n` components by a random permutation.
-fn spread_directions(s: f64, n: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
+/// Directions (relative to the mean) of components with the given energies: in a seeded random
+/// order, each component takes the next slice of the spreading distribution's probability,
+/// as wide as its share of the energy, and sits at the D-quantile of a random point of its
+/// slice. The energy-weighted direction distribution is thus D stratified by energy.
+fn spread_directions(s: f64, energies: &[f64], rng: &mut ChaCha8Rng) -> Vec<f64> {
     let table = SpreadingTable::new(s);
-    let mut strata: Vec<usize> = (0..n).collect();
+    let n = energies.len();
+    let mut order: Vec<usize> = (0..n).collect();
     // Fisher-Yates.
     for i in (1..n).rev() {
         let j = uniform_index(rng, i + 1);
-        strata.swap(i, j);
+        order.swap(i, j);
     }
-    strata
-        .iter()
-        .map(|&m| table.quantile((m as f64 + unit_uniform(rng)) / n as f64))
-        .collect()
+    let total: f64 = energies.iter().sum();
+    let mut directions = vec![0.0; n];
+    let mut below = 0.0;
+    for &j in &order {
+        let share = if total > 0.0 {
+            energies[j] / total
+        } else {
+            1.0 / n as f64
+        };
+        let p = (below + unit_uniform(rng) * share).min(1.0);
+        directions[j] = table.quantile(p);
+        below += share;
+    }
+    directions
 }
 
 impl SeaState {
@@ -655,7 +670,8 @@ impl SeaState {
             } => {
                 let mut rng = ChaCha8Rng::seed_from_u64(seed);
                 let lines = discretise(&spectrum, components, &mut rng);
-                let dirs = spread_directions(spreading_s, components, &mut rng);
+                let energies: Vec<f64> = lines.iter().map(|&(_, a, _)| 0.5 * a * a).collect();
+                let dirs = spread_directions(spreading_s, &energies, &mut rng);
                 lines
                     .into_iter()
                     .zip(dirs)
