@@ -14,8 +14,12 @@ use crate::dof::{HEAVE, PITCH, ROLL, SHIP_DOFS};
 use crate::error::{ModelError, Result};
 use crate::hull::Hull;
 use crate::hydrodynamics::HydroDatabase;
+use crate::integrator::{substep_count, OdeSystem, Rk4};
+use crate::radiation::RadiationModel;
 use crate::water::Water;
-use nalgebra::Matrix6;
+use crate::waves::WaveField;
+use nalgebra::{DMatrix, DVector, Matrix4, Matrix6, Vector4};
+use num_complex::Complex64;
 
 /// Everything the linear ship needs, in one place: both solvers read it.
 #[derive(Debug, Clone, PartialEq)]
@@ -33,20 +37,6 @@ pub struct ShipDefinition {
     pub roll_damping_ratio: f64,
 }
 
-/// Rigid-body mass matrix about G: diag(m, m, m, m Rxx^2, m Ryy^2, m Rzz^2).
-pub fn rigid_body_mass_matrix(hull: &Hull) -> Matrix6<f64> {
-    let p = &hull.mass;
-    let m = p.mass_kg;
-    Matrix6::from_diagonal(&nalgebra::Vector6::new(
-        m,
-        m,
-        m,
-        m * p.rxx_m * p.rxx_m,
-        m * p.ryy_m * p.ryy_m,
-        m * p.rzz_m * p.rzz_m,
-    ))
-}
-
 impl ShipDefinition {
     /// A ship of `hull` with `database` at speed U. The viscous roll damping is the linear
     /// B44 = 2 zeta sqrt(C44 (I44 + A44(w_n))) at the roll natural frequency.
@@ -60,12 +50,14 @@ impl ShipDefinition {
         crate::error::non_negative("ship.speed", speed_m_s)?;
         crate::error::in_range("hull.rollDampingRatio", roll_damping_ratio, 0.0, 1.0)?;
         database.validate()?;
-        let mass_matrix = rigid_body_mass_matrix(&hull);
-        if mass_matrix.iter().any(|v| !v.is_finite()) || !(hull.mass.mass_kg > 0.0) {
+        hull.validate()?;
+        let mass_matrix = hull.mass_matrix();
+        let s = database.excitation_speed;
+        if s != 0.0 && (s - speed_m_s).abs() > 1e-9 * speed_m_s.max(1.0) {
             return Err(crate::error::invalid(
-                "hull.mass",
-                hull.mass.mass_kg,
-                "mass properties must be finite and positive",
+                "ship.speed",
+                speed_m_s,
+                &format!("the excitation of {} was computed for {s} m/s", database.source),
             ));
         }
         let mut def = Self {
@@ -93,3 +85,525 @@ impl ShipDefinition {
 pub(crate) const HEAVE4: usize = 1;
 pub(crate) const PITCH4: usize = 3;
 const _: () = assert!(SHIP_DOFS[HEAVE4] == HEAVE && SHIP_DOFS[PITCH4] == PITCH);
+
+// ---------------------------------------------------------------------------------------------
+// Time domain
+// ---------------------------------------------------------------------------------------------
+
+/// How the radiation memory is evaluated.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum RadiationMethod {
+    /// The fitted state-space realisation, integrated with the rigid-body states.
+    StateSpace,
+    /// Direct convolution of retardation functions computed from B0(w) (reference; needs
+    /// communication steps that are whole multiples of the solver step).
+    Convolution { memory_s: f64 },
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TimeDomainOptions {
+    /// Largest internal RK4 step (s); every communication step is split into equal sub-steps.
+    pub solver_step_s: f64,
+    pub radiation: RadiationMethod,
+}
+
+impl Default for TimeDomainOptions {
+    fn default() -> Self {
+        Self {
+            solver_step_s: 0.01,
+            radiation: RadiationMethod::StateSpace,
+        }
+    }
+}
+
+/// Excitation of one wave component: F(t) = Re(force e^{i w_e t}) (force includes a e^{i phi}).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct ExcitationComponent {
+    force: [Complex64; 4],
+    omega_e: f64,
+}
+
+/// One output of a memory channel: mu[row] += weights . w + direct * x[input].
+#[derive(Debug, Clone, PartialEq)]
+struct ChannelOutput {
+    row: usize,
+    weights: Vec<f64>,
+    direct: f64,
+}
+
+/// A realised kernel K0_ij = c^T (sI - A)^{-1} b driven by the displacement of dof `input`.
+#[derive(Debug, Clone, PartialEq)]
+struct MemoryChannel {
+    /// Row-major state matrix (order x order).
+    a: Vec<f64>,
+    b: Vec<f64>,
+    input: usize,
+    offset: usize,
+    outputs: Vec<ChannelOutput>,
+}
+
+impl MemoryChannel {
+    fn order(&self) -> usize {
+        self.b.len()
+    }
+}
+
+/// The linear, time-invariant part of the equations of motion, shared by both radiation
+/// methods (4x4, state order of `SHIP_DOFS`).
+#[derive(Debug, Clone, PartialEq)]
+struct LinearTerms {
+    inverse_mass: Matrix4<f64>,
+    damping: Matrix4<f64>,
+    stiffness: Matrix4<f64>,
+}
+
+/// The time-domain ship.
+#[derive(Debug, Clone)]
+pub struct Ship {
+    linear: LinearTerms,
+    channels: Vec<MemoryChannel>,
+    excitation: Vec<ExcitationComponent>,
+    waves: WaveField,
+    options: TimeDomainOptions,
+    convolution: Option<ConvolutionMemory>,
+    /// [x (4), xd (4), memory states...]
+    state: Vec<f64>,
+    time_s: f64,
+    external_force: [f64; 4],
+    rk4: Rk4,
+}
+
+fn restrict4(m: &Matrix6<f64>) -> Matrix4<f64> {
+    Matrix4::from_fn(|i, j| m[(SHIP_DOFS[i], SHIP_DOFS[j])])
+}
+
+fn transpose_times(a: &DMatrix<f64>, c: &DVector<f64>) -> Vec<f64> {
+    (a.transpose() * c).iter().copied().collect()
+}
+
+impl Ship {
+    pub fn new(
+        def: &ShipDefinition,
+        radiation: &RadiationModel,
+        waves: WaveField,
+        options: TimeDomainOptions,
+    ) -> Result<Self> {
+        crate::error::positive("solver.step", options.solver_step_s)?;
+        if radiation.dofs != SHIP_DOFS {
+            return Err(ModelError::InvalidInput {
+                name: "radiation model".into(),
+                reason: format!("fitted for dofs {:?}, the ship needs {:?}", radiation.dofs, SHIP_DOFS),
+            });
+        }
+        let u = def.speed_m_s;
+        let a_inf = Matrix4::from_fn(|i, j| radiation.added_mass_infinite[(i, j)]);
+        let mass = restrict4(&def.mass_matrix) + a_inf;
+        let inverse_mass = mass.try_inverse().ok_or_else(|| ModelError::Numerical {
+            what: "ship mass matrix".into(),
+            reason: "M + A_inf is singular".into(),
+        })?;
+        // Constant speed terms: B += U (A_inf L - L^T A_inf); C -= U^2 L^T A_inf L.
+        let mut damping = restrict4(&def.viscous_damping);
+        let mut stiffness = restrict4(&def.database.hydrostatics);
+        for k in 0..4 {
+            damping[(k, PITCH4)] += u * a_inf[(k, HEAVE4)];
+            damping[(PITCH4, k)] -= u * a_inf[(HEAVE4, k)];
+        }
+        stiffness[(PITCH4, PITCH4)] -= u * u * a_inf[(HEAVE4, HEAVE4)];
+
+        let mut channels = Vec::new();
+        let mut offset = 8;
+        let mut push = |k: &crate::radiation::KernelRealization, input: usize, outputs: Vec<ChannelOutput>| {
+            let n = k.b.len();
+            channels.push(MemoryChannel {
+                a: (0..n * n).map(|r| k.a[(r / n, r % n)]).collect(),
+                b: k.b.iter().copied().collect(),
+                input,
+                offset,
+                outputs,
+            });
+            offset += n;
+        };
+        for i in 0..4 {
+            for j in 0..4 {
+                let Some(k) = radiation.kernels[i][j].as_ref() else { continue };
+                let c: Vec<f64> = k.c.iter().copied().collect();
+                let ca = transpose_times(&k.a, &k.c);
+                let cb = k.c.dot(&k.b);
+                // K0_ij * xd_j, and -U (L^T K0 x) on the pitch row from the heave row of K0.
+                let mut outputs = vec![ChannelOutput { row: i, weights: ca, direct: cb }];
+                if i == HEAVE4 && u != 0.0 {
+                    outputs.push(ChannelOutput { row: PITCH4, weights: c.iter().map(|v| -u * v).collect(), direct: 0.0 });
+                }
+                push(k, j, outputs);
+                if j == HEAVE4 && u != 0.0 {
+                    // U (K0 L x)_i = U K0_i,heave * x_pitch; and -U^2 (K0/s)_heave,heave x_pitch.
+                    let mut outputs = vec![ChannelOutput { row: i, weights: c.iter().map(|v| u * v).collect(), direct: 0.0 }];
+                    if i == HEAVE4 {
+                        let a_inv = k.a.clone().try_inverse().ok_or_else(|| ModelError::Numerical {
+                            what: "radiation kernel".into(),
+                            reason: "state matrix is singular".into(),
+                        })?;
+                        let g = transpose_times(&a_inv, &k.c);
+                        outputs.push(ChannelOutput { row: PITCH4, weights: g.iter().map(|v| -u * u * v).collect(), direct: 0.0 });
+                    }
+                    push(k, PITCH4, outputs);
+                }
+            }
+        }
+        let excitation = waves
+            .components()
+            .iter()
+            .map(|wc| {
+                let x6 = def.database.excitation_at(wc.omega_rad_s, wc.heading_rad);
+                let a = Complex64::from_polar(wc.amplitude_m, wc.phase_rad);
+                ExcitationComponent {
+                    force: [0, 1, 2, 3].map(|i| x6[SHIP_DOFS[i]] * a),
+                    omega_e: wc.omega_encounter_rad_s,
+                }
+            })
+            .collect();
+        let convolution = match options.radiation {
+            RadiationMethod::StateSpace => None,
+            RadiationMethod::Convolution { memory_s } => {
+                channels.clear();
+                offset = 8;
+                Some(ConvolutionMemory::new(def, memory_s, options.solver_step_s)?)
+            }
+        };
+        Ok(Self {
+            linear: LinearTerms { inverse_mass, damping, stiffness },
+            channels,
+            excitation,
+            waves,
+            options,
+            convolution,
+            state: vec![0.0; offset],
+            time_s: 0.0,
+            external_force: [0.0; 4],
+            rk4: Rk4::new(offset),
+        })
+    }
+}
+
+/// The right-hand side of the equations of motion at one instant, borrowed from a `Ship`.
+struct Dynamics<'a> {
+    linear: &'a LinearTerms,
+    channels: &'a [MemoryChannel],
+    excitation: &'a [ExcitationComponent],
+    waves: &'a WaveField,
+    external_force: [f64; 4],
+    /// Convolution method: memory force mu(t) = mu0 + (t - t0) mu_rate over the step.
+    memory_extrapolation: Option<(f64, [f64; 4], [f64; 4])>,
+}
+
+impl Dynamics<'_> {
+    fn excitation_force(&self, t: f64) -> [f64; 4] {
+        let mut f = [0.0; 4];
+        for c in self.excitation {
+            let (s, co) = (c.omega_e * t).sin_cos();
+            for (fi, x) in f.iter_mut().zip(c.force.iter()) {
+                *fi += x.re * co - x.im * s;
+            }
+        }
+        let ramp = self.waves.ramp(t);
+        f.map(|v| v * ramp)
+    }
+
+    fn memory_force(&self, t: f64, y: &[f64]) -> [f64; 4] {
+        if let Some((t0, mu0, rate)) = self.memory_extrapolation {
+            return [0, 1, 2, 3].map(|i| mu0[i] + (t - t0) * rate[i]);
+        }
+        let mut mu = [0.0; 4];
+        for ch in self.channels {
+            let w = &y[ch.offset..ch.offset + ch.order()];
+            for out in &ch.outputs {
+                let dot: f64 = out.weights.iter().zip(w).map(|(a, b)| a * b).sum();
+                mu[out.row] += dot + out.direct * y[ch.input];
+            }
+        }
+        mu
+    }
+
+    /// Accelerations from positions, velocities and memory (the rigid-body equation).
+    fn acceleration(&self, t: f64, y: &[f64]) -> [f64; 4] {
+        let fe = self.excitation_force(t);
+        let mu = self.memory_force(t, y);
+        let l = self.linear;
+        let mut rhs = Vector4::zeros();
+        for i in 0..4 {
+            let mut r = fe[i] + self.external_force[i] - mu[i];
+            for j in 0..4 {
+                r -= l.damping[(i, j)] * y[4 + j] + l.stiffness[(i, j)] * y[j];
+            }
+            rhs[i] = r;
+        }
+        let acc = l.inverse_mass * rhs;
+        [acc[0], acc[1], acc[2], acc[3]]
+    }
+}
+
+impl OdeSystem for Dynamics<'_> {
+    fn dimension(&self) -> usize {
+        8 + self.channels.iter().map(MemoryChannel::order).sum::<usize>()
+    }
+
+    fn derivative(&self, t: f64, y: &[f64], dydt: &mut [f64]) {
+        dydt[..4].copy_from_slice(&y[4..8]);
+        dydt[4..8].copy_from_slice(&self.acceleration(t, y));
+        for ch in self.channels {
+            let n = ch.order();
+            let w = &y[ch.offset..ch.offset + n];
+            let u = y[ch.input];
+            for r in 0..n {
+                let row = &ch.a[r * n..(r + 1) * n];
+                dydt[ch.offset + r] = row.iter().zip(w).map(|(a, b)| a * b).sum::<f64>() + ch.b[r] * u;
+            }
+        }
+    }
+}
+
+impl Ship {
+    fn dynamics(&self) -> Dynamics<'_> {
+        Dynamics {
+            linear: &self.linear,
+            channels: &self.channels,
+            excitation: &self.excitation,
+            waves: &self.waves,
+            external_force: self.external_force,
+            memory_extrapolation: self.convolution.as_ref().map(|c| c.extrapolation(self.time_s)),
+        }
+    }
+
+    /// Simulated time (s).
+    pub fn time_s(&self) -> f64 {
+        self.time_s
+    }
+
+    /// Sway (m), heave (m), roll (rad), pitch (rad) at G.
+    pub fn displacement(&self) -> [f64; 4] {
+        [self.state[0], self.state[1], self.state[2], self.state[3]]
+    }
+
+    pub fn velocity(&self) -> [f64; 4] {
+        [self.state[4], self.state[5], self.state[6], self.state[7]]
+    }
+
+    pub fn acceleration(&self) -> [f64; 4] {
+        self.dynamics().acceleration(self.time_s, &self.state)
+    }
+
+    /// Wave excitation force (N, N m) on the four dofs now.
+    pub fn excitation_force(&self) -> [f64; 4] {
+        self.dynamics().excitation_force(self.time_s)
+    }
+
+    /// Radiation memory force (N, N m) now.
+    pub fn memory_force(&self) -> [f64; 4] {
+        self.dynamics().memory_force(self.time_s, &self.state)
+    }
+
+    /// Wave elevation (m) at the ship-frame point (x, y) now.
+    pub fn wave_elevation(&self, x_m: f64, y_m: f64) -> f64 {
+        self.waves.elevation(x_m, y_m, self.time_s)
+    }
+
+    pub fn waves(&self) -> &WaveField {
+        &self.waves
+    }
+
+    /// External force and moments (N, N m) on sway, heave, roll, pitch, held until changed.
+    pub fn set_external_force(&mut self, force: [f64; 4]) -> Result<()> {
+        for (f, name) in force.iter().zip([
+            "ship.externalForce.sway",
+            "ship.externalForce.heave",
+            "ship.externalMoment.roll",
+            "ship.externalMoment.pitch",
+        ]) {
+            crate::error::finite(name, *f)?;
+        }
+        self.external_force = force;
+        Ok(())
+    }
+
+    /// Holds the ship at `displacement` with zero velocity (for free decay): the memory
+    /// states are set to the equilibrium of a displacement held since forever.
+    pub fn set_displacement(&mut self, displacement: [f64; 4]) -> Result<()> {
+        for (d, name) in displacement.iter().zip(crate::dof::SHIP_DOF_NAMES) {
+            crate::error::finite(name, *d)?;
+        }
+        self.state.iter_mut().for_each(|v| *v = 0.0);
+        self.state[..4].copy_from_slice(&displacement);
+        for ch in &self.channels {
+            // w = -A^{-1} b x_input
+            let n = ch.order();
+            let a = DMatrix::from_row_slice(n, n, &ch.a);
+            let b = DVector::from_column_slice(&ch.b) * displacement[ch.input];
+            let w = a.lu().solve(&(-b)).ok_or_else(|| ModelError::Numerical {
+                what: "radiation state".into(),
+                reason: "singular kernel state matrix".into(),
+            })?;
+            self.state[ch.offset..ch.offset + n].copy_from_slice(w.as_slice());
+        }
+        if let Some(conv) = self.convolution.as_mut() {
+            conv.hold(displacement);
+        }
+        Ok(())
+    }
+
+    /// Advances by `interval_s` (> 0) in equal RK4 sub-steps no longer than the solver step.
+    pub fn advance(&mut self, interval_s: f64) -> Result<()> {
+        crate::error::positive("communication step", interval_s)?;
+        let n = substep_count(interval_s, self.options.solver_step_s);
+        let h = interval_s / n as f64;
+        if let Some(conv) = &self.convolution {
+            conv.check_step(h)?;
+        }
+        let t_start = self.time_s;
+        for k in 0..n {
+            let t = t_start + k as f64 * h;
+            let dynamics = Dynamics {
+                linear: &self.linear,
+                channels: &self.channels,
+                excitation: &self.excitation,
+                waves: &self.waves,
+                external_force: self.external_force,
+                memory_extrapolation: self.convolution.as_ref().map(|c| c.extrapolation(t)),
+            };
+            self.rk4.step(&dynamics, t, &mut self.state, h);
+            // The last sub-step lands exactly on the end of the interval.
+            self.time_s = if k + 1 == n { t_start + interval_s } else { t + h };
+            if let Some(conv) = self.convolution.as_mut() {
+                conv.push(self.time_s, &self.state);
+            }
+        }
+        if self.state.iter().any(|v| !v.is_finite()) {
+            return Err(ModelError::Numerical {
+                what: "time integration".into(),
+                reason: format!("non-finite state at t = {} s", self.time_s),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// Direct-convolution reference for the radiation memory (notes section 1): kernels sampled
+/// on the solver step over a fixed memory, histories in ring buffers (cost independent of the
+/// simulated time), trapezoid rule; the force is extrapolated linearly across each step.
+#[derive(Debug, Clone)]
+struct ConvolutionMemory {
+    dt: f64,
+    speed: f64,
+    /// K0_ij(k dt) and G_ij(k dt) = int_0^t K0_ij, [i][j][k].
+    kernel: Vec<Vec<Vec<f64>>>,
+    kernel_integral: Vec<Vec<Vec<f64>>>,
+    /// Ring buffers of displacement and velocity, newest at `head`.
+    displacement: Vec<[f64; 4]>,
+    velocity: Vec<[f64; 4]>,
+    head: usize,
+    time_s: f64,
+    force: [f64; 4],
+    previous_force: [f64; 4],
+}
+
+impl ConvolutionMemory {
+    fn new(def: &ShipDefinition, memory_s: f64, dt: f64) -> Result<Self> {
+        crate::error::positive("radiation memory", memory_s)?;
+        let n = (memory_s / dt).ceil() as usize + 1;
+        let db = &def.database;
+        let mut kernel = vec![vec![vec![0.0; n]; 4]; 4];
+        let mut kernel_integral = vec![vec![vec![0.0; n]; 4]; 4];
+        for i in 0..4 {
+            for j in 0..4 {
+                let b: Vec<f64> = db.damping.iter().map(|m| m[(SHIP_DOFS[i], SHIP_DOFS[j])]).collect();
+                if b.iter().all(|v| *v == 0.0) {
+                    continue;
+                }
+                for k in 0..n {
+                    kernel[i][j][k] =
+                        crate::radiation::retardation_function(&db.omega, &b, k as f64 * dt)?;
+                }
+                for k in 1..n {
+                    kernel_integral[i][j][k] = kernel_integral[i][j][k - 1] + 0.5 * dt * (kernel[i][j][k] + kernel[i][j][k - 1]);
+                }
+            }
+        }
+        Ok(Self {
+            dt,
+            speed: def.speed_m_s,
+            kernel,
+            kernel_integral,
+            displacement: vec![[0.0; 4]; n],
+            velocity: vec![[0.0; 4]; n],
+            head: 0,
+            time_s: 0.0,
+            force: [0.0; 4],
+            previous_force: [0.0; 4],
+        })
+    }
+
+    fn check_step(&self, h: f64) -> Result<()> {
+        if (h / self.dt - 1.0).abs() > 1e-9 {
+            return Err(ModelError::InvalidInput {
+                name: "communication step".into(),
+                reason: "the convolution reference needs steps that are whole multiples of the solver step".into(),
+            });
+        }
+        Ok(())
+    }
+
+    /// Trapezoid rule of int_0^T kernel(tau) signal(t - tau) dtau over the ring buffer.
+    fn convolve(&self, kernel: &[f64], history: &[[f64; 4]], dof: usize) -> f64 {
+        let n = kernel.len();
+        let mut sum = 0.0;
+        for (k, kv) in kernel.iter().enumerate() {
+            let idx = (self.head + n - k) % n;
+            let w = if k == 0 || k == n - 1 { 0.5 } else { 1.0 };
+            sum += w * kv * history[idx][dof];
+        }
+        sum * self.dt
+    }
+
+    fn evaluate(&self) -> [f64; 4] {
+        let (u, hv, pt) = (self.speed, HEAVE4, PITCH4);
+        let mut mu = [0.0; 4];
+        for (i, m) in mu.iter_mut().enumerate() {
+            for j in 0..4 {
+                *m += self.convolve(&self.kernel[i][j], &self.velocity, j);
+            }
+            if u != 0.0 {
+                *m += u * self.convolve(&self.kernel[i][hv], &self.displacement, pt);
+            }
+        }
+        if u != 0.0 {
+            for j in 0..4 {
+                mu[pt] -= u * self.convolve(&self.kernel[hv][j], &self.displacement, j);
+            }
+            mu[pt] -= u * u * self.convolve(&self.kernel_integral[hv][hv], &self.displacement, pt);
+        }
+        mu
+    }
+
+    fn push(&mut self, t: f64, state: &[f64]) {
+        let n = self.velocity.len();
+        self.head = (self.head + 1) % n;
+        self.displacement[self.head] = [state[0], state[1], state[2], state[3]];
+        self.velocity[self.head] = [state[4], state[5], state[6], state[7]];
+        self.previous_force = self.force;
+        self.force = self.evaluate();
+        self.time_s = t;
+    }
+
+    fn hold(&mut self, displacement: [f64; 4]) {
+        self.displacement.iter_mut().for_each(|d| *d = displacement);
+        self.velocity.iter_mut().for_each(|v| *v = [0.0; 4]);
+        self.force = self.evaluate();
+        self.previous_force = self.force;
+    }
+
+    /// (t0, mu(t0), d mu/dt) for linear extrapolation over the coming step.
+    fn extrapolation(&self, _t: f64) -> (f64, [f64; 4], [f64; 4]) {
+        let rate = [0, 1, 2, 3].map(|i| (self.force[i] - self.previous_force[i]) / self.dt);
+        (self.time_s, self.force, rate)
+    }
+}
