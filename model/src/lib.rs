@@ -18,6 +18,7 @@ pub mod integrator;
 pub mod lewis;
 pub mod mesh;
 pub mod radiation;
+pub mod roll_damping;
 pub mod section;
 pub mod ship;
 pub mod strip;
