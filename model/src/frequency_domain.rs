@@ -7,6 +7,7 @@
 use crate::dof::SHIP_DOFS;
 use crate::error::{ModelError, Result};
 use crate::hydrodynamics::{encounter_frequency, radiation_at_speed};
+use crate::radiation::RadiationModel;
 use crate::ship::ShipDefinition;
 use nalgebra::{Matrix4, Matrix6, Vector4};
 use num_complex::Complex64;
@@ -28,17 +29,52 @@ fn restrict(m: &Matrix6<f64>) -> Matrix4<f64> {
     Matrix4::from_fn(|i, j| m[(SHIP_DOFS[i], SHIP_DOFS[j])])
 }
 
+/// Where the zero-speed radiation coefficients come from.
+#[derive(Debug, Clone, Copy)]
+pub enum Radiation<'a> {
+    /// The database's tables (the reference).
+    Tabulated,
+    /// A fitted state-space model: A_inf + Re/Im of its K(jw) (what the time domain runs).
+    Fitted(&'a RadiationModel),
+}
+
 /// Added mass and damping (zero-speed data with STF speed terms) in the four ship dofs at
 /// the (positive) encounter frequency.
 pub fn radiation_4dof(def: &ShipDefinition, omega_e: f64) -> (Matrix4<f64>, Matrix4<f64>) {
-    let (a0, b0) = def.database.radiation_at(omega_e);
+    radiation_4dof_from(def, omega_e, Radiation::Tabulated)
+}
+
+fn radiation_4dof_from(
+    def: &ShipDefinition,
+    omega_e: f64,
+    radiation: Radiation,
+) -> (Matrix4<f64>, Matrix4<f64>) {
+    let (a0, b0) = match radiation {
+        Radiation::Tabulated => def.database.radiation_at(omega_e),
+        Radiation::Fitted(model) => {
+            let (a4, b4) = (model.added_mass(omega_e), model.damping(omega_e));
+            let mut a = Matrix6::zeros();
+            let mut b = Matrix6::zeros();
+            for (i, &di) in model.dofs.iter().enumerate() {
+                for (j, &dj) in model.dofs.iter().enumerate() {
+                    a[(di, dj)] = a4[(i, j)];
+                    b[(di, dj)] = b4[(i, j)];
+                }
+            }
+            (a, b)
+        }
+    };
     let (a, b) = radiation_at_speed(&a0, &b0, omega_e, def.speed_m_s);
     (restrict(&a), restrict(&b))
 }
 
 /// Dynamic stiffness Z(w_e) = -w_e^2 (M + A) + i w_e (B + B_visc) + C of the four ship dofs.
 pub fn impedance(def: &ShipDefinition, omega_e: f64) -> Matrix4<Complex64> {
-    let (a, b) = radiation_4dof(def, omega_e);
+    impedance_from(def, omega_e, Radiation::Tabulated)
+}
+
+fn impedance_from(def: &ShipDefinition, omega_e: f64, radiation: Radiation) -> Matrix4<Complex64> {
+    let (a, b) = radiation_4dof_from(def, omega_e, radiation);
     let m = restrict(&def.mass_matrix);
     let c = restrict(&def.database.hydrostatics);
     let bv = restrict(&def.viscous_damping);
@@ -52,6 +88,16 @@ pub fn impedance(def: &ShipDefinition, omega_e: f64) -> Matrix4<Complex64> {
 
 /// RAO of the four ship dofs for a regular wave of absolute frequency `omega` and heading.
 pub fn rao(def: &ShipDefinition, omega: f64, heading: f64) -> Result<Rao> {
+    rao_from(def, omega, heading, Radiation::Tabulated)
+}
+
+/// As `rao`, with the radiation coefficients taken from `radiation`.
+pub fn rao_from(
+    def: &ShipDefinition,
+    omega: f64,
+    heading: f64,
+    radiation: Radiation,
+) -> Result<Rao> {
     crate::error::positive("omega", omega)?;
     crate::error::finite("heading", heading)?;
     let k = def.water.wavenumber(omega);
@@ -62,7 +108,7 @@ pub fn rao(def: &ShipDefinition, omega: f64, heading: f64) -> Result<Rao> {
     if we < 0.0 {
         x = x.map(|c| c.conj());
     }
-    let z = impedance(def, we.abs());
+    let z = impedance_from(def, we.abs(), radiation);
     let motion = z.lu().solve(&x).ok_or_else(|| ModelError::Numerical {
         what: "RAO".into(),
         reason: format!("singular dynamic stiffness at w = {omega} rad/s, w_e = {we} rad/s"),

@@ -894,13 +894,7 @@ fn r_squared(data: &[f64], fit: &[f64]) -> f64 {
 }
 
 /// R^2 of the reconstructed A(w) = A_inf + Im K/w and B(w) = Re K against the band data.
-fn pair_r2(
-    k: &KernelRealization,
-    omega: &[f64],
-    a: &[f64],
-    b: &[f64],
-    a_inf: f64,
-) -> (f64, f64) {
+fn pair_r2(k: &KernelRealization, omega: &[f64], a: &[f64], b: &[f64], a_inf: f64) -> (f64, f64) {
     let resp: Vec<Complex64> = omega.iter().map(|&w| k.frequency_response(w)).collect();
     let a_fit: Vec<f64> = resp
         .iter()
@@ -1227,7 +1221,11 @@ impl KernelSet {
     fn expand(&self) -> Vec<Vec<Option<KernelRealization>>> {
         self.map
             .iter()
-            .map(|row| row.iter().map(|u| u.map(|u| self.unique[u].clone())).collect())
+            .map(|row| {
+                row.iter()
+                    .map(|u| u.map(|u| self.unique[u].clone()))
+                    .collect()
+            })
             .collect()
     }
 }
@@ -1344,7 +1342,10 @@ fn fitted_band(omega: &[f64], options: &RadiationFitOptions) -> Result<(f64, f64
     if idx.len() < 4 {
         return Err(bad_input(
             "RadiationFitOptions.omega_min/omega_max",
-            format!("band {lo}..{hi} rad/s holds {} grid points, needs >= 4", idx.len()),
+            format!(
+                "band {lo}..{hi} rad/s holds {} grid points, needs >= 4",
+                idx.len()
+            ),
         ));
     }
     Ok((omega[idx[0]], omega[idx[idx.len() - 1]], idx))
@@ -1508,9 +1509,7 @@ fn symmetric_pair(
         .fold(0.0, f64::max)
         .max(1e-300);
     close(a_inf[(i, j)], a_inf[(j, i)], sa)
-        && added_mass
-            .iter()
-            .all(|m| close(m[(i, j)], m[(j, i)], sa))
+        && added_mass.iter().all(|m| close(m[(i, j)], m[(j, i)], sa))
         && damping.iter().all(|m| close(m[(i, j)], m[(j, i)], sb))
 }
 

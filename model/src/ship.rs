@@ -57,7 +57,10 @@ impl ShipDefinition {
             return Err(crate::error::invalid(
                 "ship.speed",
                 speed_m_s,
-                &format!("the excitation of {} was computed for {s} m/s", database.source),
+                &format!(
+                    "the excitation of {} was computed for {s} m/s",
+                    database.source
+                ),
             ));
         }
         let mut def = Self {
@@ -192,7 +195,10 @@ impl Ship {
         if radiation.dofs != SHIP_DOFS {
             return Err(ModelError::InvalidInput {
                 name: "radiation model".into(),
-                reason: format!("fitted for dofs {:?}, the ship needs {:?}", radiation.dofs, SHIP_DOFS),
+                reason: format!(
+                    "fitted for dofs {:?}, the ship needs {:?}",
+                    radiation.dofs, SHIP_DOFS
+                ),
             });
         }
         let u = def.speed_m_s;
@@ -213,39 +219,61 @@ impl Ship {
 
         let mut channels = Vec::new();
         let mut offset = 8;
-        let mut push = |k: &crate::radiation::KernelRealization, input: usize, outputs: Vec<ChannelOutput>| {
-            let n = k.b.len();
-            channels.push(MemoryChannel {
-                a: (0..n * n).map(|r| k.a[(r / n, r % n)]).collect(),
-                b: k.b.iter().copied().collect(),
-                input,
-                offset,
-                outputs,
-            });
-            offset += n;
-        };
+        let mut push =
+            |k: &crate::radiation::KernelRealization, input: usize, outputs: Vec<ChannelOutput>| {
+                let n = k.b.len();
+                channels.push(MemoryChannel {
+                    a: (0..n * n).map(|r| k.a[(r / n, r % n)]).collect(),
+                    b: k.b.iter().copied().collect(),
+                    input,
+                    offset,
+                    outputs,
+                });
+                offset += n;
+            };
         for i in 0..4 {
             for j in 0..4 {
-                let Some(k) = radiation.kernels[i][j].as_ref() else { continue };
+                let Some(k) = radiation.kernels[i][j].as_ref() else {
+                    continue;
+                };
                 let c: Vec<f64> = k.c.iter().copied().collect();
                 let ca = transpose_times(&k.a, &k.c);
                 let cb = k.c.dot(&k.b);
                 // K0_ij * xd_j, and -U (L^T K0 x) on the pitch row from the heave row of K0.
-                let mut outputs = vec![ChannelOutput { row: i, weights: ca, direct: cb }];
+                let mut outputs = vec![ChannelOutput {
+                    row: i,
+                    weights: ca,
+                    direct: cb,
+                }];
                 if i == HEAVE4 && u != 0.0 {
-                    outputs.push(ChannelOutput { row: PITCH4, weights: c.iter().map(|v| -u * v).collect(), direct: 0.0 });
+                    outputs.push(ChannelOutput {
+                        row: PITCH4,
+                        weights: c.iter().map(|v| -u * v).collect(),
+                        direct: 0.0,
+                    });
                 }
                 push(k, j, outputs);
                 if j == HEAVE4 && u != 0.0 {
                     // U (K0 L x)_i = U K0_i,heave * x_pitch; and -U^2 (K0/s)_heave,heave x_pitch.
-                    let mut outputs = vec![ChannelOutput { row: i, weights: c.iter().map(|v| u * v).collect(), direct: 0.0 }];
+                    let mut outputs = vec![ChannelOutput {
+                        row: i,
+                        weights: c.iter().map(|v| u * v).collect(),
+                        direct: 0.0,
+                    }];
                     if i == HEAVE4 {
-                        let a_inv = k.a.clone().try_inverse().ok_or_else(|| ModelError::Numerical {
-                            what: "radiation kernel".into(),
-                            reason: "state matrix is singular".into(),
-                        })?;
+                        let a_inv =
+                            k.a.clone()
+                                .try_inverse()
+                                .ok_or_else(|| ModelError::Numerical {
+                                    what: "radiation kernel".into(),
+                                    reason: "state matrix is singular".into(),
+                                })?;
                         let g = transpose_times(&a_inv, &k.c);
-                        outputs.push(ChannelOutput { row: PITCH4, weights: g.iter().map(|v| -u * u * v).collect(), direct: 0.0 });
+                        outputs.push(ChannelOutput {
+                            row: PITCH4,
+                            weights: g.iter().map(|v| -u * u * v).collect(),
+                            direct: 0.0,
+                        });
                     }
                     push(k, PITCH4, outputs);
                 }
@@ -268,11 +296,19 @@ impl Ship {
             RadiationMethod::Convolution { memory_s } => {
                 channels.clear();
                 offset = 8;
-                Some(ConvolutionMemory::new(def, memory_s, options.solver_step_s)?)
+                Some(ConvolutionMemory::new(
+                    def,
+                    memory_s,
+                    options.solver_step_s,
+                )?)
             }
         };
         Ok(Self {
-            linear: LinearTerms { inverse_mass, damping, stiffness },
+            linear: LinearTerms {
+                inverse_mass,
+                damping,
+                stiffness,
+            },
             channels,
             excitation,
             waves,
@@ -345,7 +381,11 @@ impl Dynamics<'_> {
 
 impl OdeSystem for Dynamics<'_> {
     fn dimension(&self) -> usize {
-        8 + self.channels.iter().map(MemoryChannel::order).sum::<usize>()
+        8 + self
+            .channels
+            .iter()
+            .map(MemoryChannel::order)
+            .sum::<usize>()
     }
 
     fn derivative(&self, t: f64, y: &[f64], dydt: &mut [f64]) {
@@ -357,7 +397,8 @@ impl OdeSystem for Dynamics<'_> {
             let u = y[ch.input];
             for r in 0..n {
                 let row = &ch.a[r * n..(r + 1) * n];
-                dydt[ch.offset + r] = row.iter().zip(w).map(|(a, b)| a * b).sum::<f64>() + ch.b[r] * u;
+                dydt[ch.offset + r] =
+                    row.iter().zip(w).map(|(a, b)| a * b).sum::<f64>() + ch.b[r] * u;
             }
         }
     }
@@ -371,7 +412,10 @@ impl Ship {
             excitation: &self.excitation,
             waves: &self.waves,
             external_force: self.external_force,
-            memory_extrapolation: self.convolution.as_ref().map(|c| c.extrapolation(self.time_s)),
+            memory_extrapolation: self
+                .convolution
+                .as_ref()
+                .map(|c| c.extrapolation(self.time_s)),
         }
     }
 
@@ -472,7 +516,11 @@ impl Ship {
             };
             self.rk4.step(&dynamics, t, &mut self.state, h);
             // The last sub-step lands exactly on the end of the interval.
-            self.time_s = if k + 1 == n { t_start + interval_s } else { t + h };
+            self.time_s = if k + 1 == n {
+                t_start + interval_s
+            } else {
+                t + h
+            };
             if let Some(conv) = self.convolution.as_mut() {
                 conv.push(self.time_s, &self.state);
             }
@@ -515,7 +563,11 @@ impl ConvolutionMemory {
         let mut kernel_integral = vec![vec![vec![0.0; n]; 4]; 4];
         for i in 0..4 {
             for j in 0..4 {
-                let b: Vec<f64> = db.damping.iter().map(|m| m[(SHIP_DOFS[i], SHIP_DOFS[j])]).collect();
+                let b: Vec<f64> = db
+                    .damping
+                    .iter()
+                    .map(|m| m[(SHIP_DOFS[i], SHIP_DOFS[j])])
+                    .collect();
                 if b.iter().all(|v| *v == 0.0) {
                     continue;
                 }
@@ -524,7 +576,8 @@ impl ConvolutionMemory {
                         crate::radiation::retardation_function(&db.omega, &b, k as f64 * dt)?;
                 }
                 for k in 1..n {
-                    kernel_integral[i][j][k] = kernel_integral[i][j][k - 1] + 0.5 * dt * (kernel[i][j][k] + kernel[i][j][k - 1]);
+                    kernel_integral[i][j][k] = kernel_integral[i][j][k - 1]
+                        + 0.5 * dt * (kernel[i][j][k] + kernel[i][j][k - 1]);
                 }
             }
         }

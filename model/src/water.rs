@@ -84,7 +84,10 @@ mod tests {
             for &omega in &[0.1, 0.5, 1.0, 3.0] {
                 let k = w.wavenumber(omega);
                 let lhs = GRAVITY * k * (k * h).tanh();
-                assert!((lhs - omega * omega).abs() < 1e-12 * omega * omega, "h {h} w {omega}");
+                assert!(
+                    (lhs - omega * omega).abs() < 1e-12 * omega * omega,
+                    "h {h} w {omega}"
+                );
             }
         }
         // Shallow-water limit: k -> w / sqrt(g h).

@@ -24,10 +24,16 @@ fn kernel(sections: &[Section], w: f64) -> Complex64 {
 }
 
 fn grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
-    (0..n).map(|k| lo + (hi - lo) * k as f64 / (n - 1) as f64).collect()
+    (0..n)
+        .map(|k| lo + (hi - lo) * k as f64 / (n - 1) as f64)
+        .collect()
 }
 
-fn tables(sections: &[Section], a_inf: f64, omega: &[f64]) -> (Vec<DMatrix<f64>>, Vec<DMatrix<f64>>) {
+fn tables(
+    sections: &[Section],
+    a_inf: f64,
+    omega: &[f64],
+) -> (Vec<DMatrix<f64>>, Vec<DMatrix<f64>>) {
     let a = omega
         .iter()
         .map(|&w| DMatrix::from_element(1, 1, a_inf + kernel(sections, w).im / w))
@@ -42,8 +48,16 @@ fn tables(sections: &[Section], a_inf: f64, omega: &[f64]) -> (Vec<DMatrix<f64>>
 #[test]
 fn fourth_order_kernel_is_recovered() {
     let sections = [
-        Section { k: 2.0e5, zeta: 0.4, w0: 0.8 },
-        Section { k: 1.0e5, zeta: 0.6, w0: 2.0 },
+        Section {
+            k: 2.0e5,
+            zeta: 0.4,
+            w0: 0.8,
+        },
+        Section {
+            k: 1.0e5,
+            zeta: 0.6,
+            w0: 2.0,
+        },
     ];
     let omega = grid(0.1, 5.0, 100);
     let a_inf = 3.0e5;
@@ -53,7 +67,10 @@ fn fourth_order_kernel_is_recovered() {
         &a,
         &b,
         &DMatrix::from_element(1, 1, a_inf),
-        &RadiationFitOptions { r2_target: 0.99999, ..Default::default() },
+        &RadiationFitOptions {
+            r2_target: 0.99999,
+            ..Default::default()
+        },
     )
     .unwrap();
     println!("{}", model.report());
