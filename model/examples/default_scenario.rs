@@ -5,8 +5,8 @@
 use foilhull_model::dof::{SHIP_DOFS, SHIP_DOF_NAMES};
 use foilhull_model::frequency_domain::{natural_frequency, rao, response_statistics};
 use foilhull_model::hull::Hull;
-use foilhull_model::radiation::{fit_database, RadiationFitOptions};
-use foilhull_model::ship::{Ship, ShipDefinition, TimeDomainOptions};
+use foilhull_model::radiation::fit_database;
+use foilhull_model::ship::{radiation_fit_options, Ship, ShipDefinition, TimeDomainOptions};
 use foilhull_model::strip::{hydro_database, StripOptions};
 use foilhull_model::water::Water;
 use foilhull_model::waves::{SeaState, Spectrum, WaveField};
@@ -43,9 +43,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let t_strip = t0.elapsed();
     let def = ShipDefinition::new(hull, db, water, speed, 0.04)?;
     let t1 = Instant::now();
-    let mut fit_options = RadiationFitOptions::default();
-    fit_options.omega_min = Some(0.3);
-    let model = fit_database(&def.database, &SHIP_DOFS, &fit_options)?;
+    let model = fit_database(&def.database, &SHIP_DOFS, &radiation_fit_options())?;
     let t_fit = t1.elapsed();
     println!(
         "  strip theory {:.0} ms, radiation fit {:.0} ms ({} states)",

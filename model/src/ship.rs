@@ -84,6 +84,18 @@ impl ShipDefinition {
     }
 }
 
+/// Radiation-fit settings of the ship: the band starts at 0.3 rad/s (w sqrt(L/g) ~ 0.7 for
+/// the default hull; strip-theory heave added mass diverges like log w below it) and the
+/// order search starts at 8, which every pair of the default hull needs for R^2 >= 0.99.
+pub fn radiation_fit_options() -> crate::radiation::RadiationFitOptions {
+    crate::radiation::RadiationFitOptions {
+        omega_min: Some(0.3),
+        min_order: 8,
+        max_order: 12,
+        ..Default::default()
+    }
+}
+
 /// Heave and pitch positions among the four ship dofs (state order of `SHIP_DOFS`).
 pub(crate) const HEAVE4: usize = 1;
 pub(crate) const PITCH4: usize = 3;

@@ -3,8 +3,8 @@
 
 use foilhull_model::dof::SHIP_DOFS;
 use foilhull_model::hull::Hull;
-use foilhull_model::radiation::{fit_database, RadiationFitOptions, RadiationModel};
-use foilhull_model::ship::ShipDefinition;
+use foilhull_model::radiation::{fit_database, RadiationModel};
+use foilhull_model::ship::{radiation_fit_options, ShipDefinition};
 use foilhull_model::strip::{hydro_database, StripOptions};
 use foilhull_model::water::Water;
 
@@ -20,24 +20,26 @@ pub fn default_ship(speed_m_s: f64) -> ShipDefinition {
 }
 
 pub fn fitted(def: &ShipDefinition) -> RadiationModel {
-    fit_database(&def.database, &SHIP_DOFS, &RadiationFitOptions::default()).expect("fit")
+    fit_database(&def.database, &SHIP_DOFS, &radiation_fit_options()).expect("fit")
 }
 
 /// Amplitude and phase (e^{+i w t}: x = Re(X e^{i w t})) of the steady harmonic at `omega`
-/// in samples (t, x), by least squares on cos/sin.
+/// in samples (t, x), by least squares on cos, sin and a linear drift (sway has no
+/// restoring: the start-up leaves it drifting at constant speed).
 pub fn harmonic(samples: &[(f64, f64)], omega: f64) -> num_complex::Complex64 {
-    let (mut cc, mut ss, mut cs, mut xc, mut xs) = (0.0, 0.0, 0.0, 0.0, 0.0);
-    for &(t, x) in samples {
+    let t0 = samples[0].0;
+    let basis = |t: f64| {
         let (s, c) = (omega * t).sin_cos();
-        cc += c * c;
-        ss += s * s;
-        cs += c * s;
-        xc += x * c;
-        xs += x * s;
+        nalgebra::Vector4::new(c, s, 1.0, t - t0)
+    };
+    let mut normal = nalgebra::Matrix4::<f64>::zeros();
+    let mut rhs = nalgebra::Vector4::<f64>::zeros();
+    for &(t, x) in samples {
+        let b = basis(t);
+        normal += b * b.transpose();
+        rhs += b * x;
     }
-    // x = p cos + q sin; X = p - i q.
-    let det = cc * ss - cs * cs;
-    let p = (xc * ss - xs * cs) / det;
-    let q = (xs * cc - xc * cs) / det;
-    num_complex::Complex64::new(p, -q)
+    let coef = normal.lu().solve(&rhs).expect("harmonic fit");
+    // x = p cos + q sin = Re((p - i q) e^{i w t}).
+    num_complex::Complex64::new(coef[0], -coef[1])
 }
