@@ -3,13 +3,15 @@
 
 Two commands, from the repository root (Capytaine 3.x in a Python venv):
 
-    cargo run -p foilhull-model --example export_mesh -- /tmp/ship.gdf
-    python model/scripts/capytaine_database.py /tmp/ship.gdf model/tests/data/wamit/ship_like/ship
+    D=model/tests/data/wamit/ship_like
+    cargo run -p foilhull-model --example export_mesh -- $D/ship_like.gdf
+    /work/capy-venv/bin/python model/scripts/capytaine_database.py $D/ship_like.gdf $D/ship
 
-The first writes the panel mesh (port half, ISY = 1) and ``/tmp/ship.mass.txt`` (mass and centre
-of gravity); the second writes ``ship.1`` (added mass and damping, incl. PER = 0 for infinite
-frequency), ``ship.3`` (total excitation), ``ship.hst`` (hydrostatics) and ``ship.info.txt``
-(settings, timings) that ``foilhull_model::wamit::read_database`` reads.
+The first writes the panel mesh (port half, ISY = 1; 10 panels per half contour, 3 per station
+interval: 600 half / 1200 full) and ``$D/ship_like.mass.txt`` (mass and centre of gravity); the
+second (about 15 s on 2 cores) writes ``ship.1`` (added mass and damping, incl. PER = 0 for
+infinite frequency), ``ship.3`` (total excitation), ``ship.hst`` (hydrostatics) and
+``ship.info.txt`` (settings, timings) that ``foilhull_model::wamit::read_database`` reads.
 
 What the script does
   * Loads the GDF (a half mesh with ISY = 1 becomes a Capytaine ReflectionSymmetricMesh, about

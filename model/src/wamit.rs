@@ -8,6 +8,7 @@
 //! - `.3`: `PER BETA I |X| phase Re Im`; X = (Re + i Im) rho g A L^m per unit wave amplitude
 //!   A = 1, m = 2 (forces), 3 (moments). BETA is the wave heading in degrees.
 //! - `.hst`: `I J Cbar`; C = Cbar rho g L^k, k = 2, 3, 4.
+//!
 //! L is WAMIT's ULEN (Capytaine writes ULEN = 1). The first column is read as the wave period
 //! in seconds (WAMIT's default output, and what Capytaine always writes; files written with a
 //! frequency first column are not supported).

@@ -150,7 +150,7 @@ fn check_watertight(mesh: &PanelMesh) {
     for i in 0..mesh.panel_count() {
         assert!(mesh.panel_area(i) > 1e-8, "panel {i} has zero area");
     }
-    let edges = directed_edges(&mesh);
+    let edges = directed_edges(mesh);
     for (&(a, b), &count) in &edges {
         assert_eq!(count, 1, "edge {a}-{b} used twice in the same direction");
         let on_waterline = mesh.vertices[a][2].abs() < 1e-12 && mesh.vertices[b][2].abs() < 1e-12;
