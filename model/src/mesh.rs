@@ -249,18 +249,20 @@ impl MeshBuilder {
 
     fn add_panel(&mut self, corners: [Vec3; 4]) {
         let ids = corners.map(|c| self.vertex(c));
-        // Remove repeated corners (cyclically consecutive after merging).
-        let mut distinct: Vec<usize> = Vec::with_capacity(4);
-        for &i in &ids {
-            if !distinct.contains(&i) {
-                distinct.push(i);
-            }
-        }
+        // Collapse cyclically consecutive repeated corners (an edge shrunk to a point).
+        let distinct: Vec<usize> = (0..4)
+            .filter(|&k| ids[k] != ids[(k + 3) % 4])
+            .map(|k| ids[k])
+            .collect();
         let panel = match distinct.len() {
             4 => [ids[0], ids[1], ids[2], ids[3]],
             3 => [distinct[0], distinct[1], distinct[2], distinct[2]],
+            // Fewer corners, or a corner repeated across a diagonal: no area.
             _ => return,
         };
+        if panel[0] == panel[2] || panel[1] == panel[3] {
+            return;
+        }
         let p = panel.map(|i| self.vertices[i]);
         if 0.5 * norm(cross(sub(p[2], p[0]), sub(p[3], p[1]))) < MIN_PANEL_AREA_M2 {
             return;

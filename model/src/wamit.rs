@@ -417,6 +417,7 @@ pub fn parse_excitation(
                 ),
             ));
         }
+        check_polar_matches_cartesian(path, line, &f)?;
         block.set[i] = true;
         block.x[i] = Complex64::new(f[5], f[6]) * scale;
     }
@@ -486,6 +487,25 @@ pub fn parse_excitation(
         headings: order.iter().map(|&h| normalised(headings_deg[h])).collect(),
         excitation,
     })
+}
+
+/// The redundant `|X| phase` and `Re Im` columns of a `.3` record must describe the same
+/// number (to the printed precision): a mismatch means a corrupt or shifted record.
+fn check_polar_matches_cartesian(path: &str, line: usize, f: &[f64]) -> Result<()> {
+    let (modulus, phase_deg) = (f[3], f[4]);
+    let cartesian = Complex64::new(f[5], f[6]);
+    let polar = Complex64::from_polar(modulus, phase_deg.to_radians());
+    if modulus < 0.0 || (polar - cartesian).norm() > 1e-3 * modulus.max(cartesian.norm()) + 1e-30 {
+        return Err(file_error(
+            path,
+            Some(line),
+            format!(
+                "|X| = {modulus}, phase = {phase_deg} deg disagree with Re = {}, Im = {}",
+                f[5], f[6]
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// Parses the text of a `.hst` file (`path` names it in errors).

@@ -171,6 +171,15 @@ fn non_numeric_and_nan_fields_are_errors() {
     let text = replace_line(&snippet(".3"), 5, "6.283185e+00 0.0 5 1.0 0.0 inf 0.0");
     let (_, line, _) = file_error("inf", ".3", text);
     assert_eq!(line, Some(5));
+    // |X| and phase that contradict Re and Im (here the sign of Im was lost).
+    let text = replace_line(
+        &snippet(".3"),
+        4,
+        "6.283185e+00 0.000000 4 4.472136e+00 -26.565 4.000000e+00 2.000000e+00",
+    );
+    let (_, line, problem) = file_error("polar", ".3", text);
+    assert_eq!(line, Some(4));
+    assert!(problem.contains("disagree"), "{problem}");
 }
 
 #[test]
