@@ -381,7 +381,7 @@ impl KernelGrid {
         positive("KernelGrid.dt", self.dt)?;
         positive("KernelGrid.t_max", self.t_max)?;
         let n = (self.t_max / self.dt).round();
-        if !(n >= 1.0 && n <= 1e7) {
+        if !(1.0..=1e7).contains(&n) {
             return Err(crate::error::invalid(
                 "KernelGrid.t_max",
                 self.t_max,
@@ -894,13 +894,7 @@ fn r_squared(data: &[f64], fit: &[f64]) -> f64 {
 }
 
 /// R^2 of the reconstructed A(w) = A_inf + Im K/w and B(w) = Re K against the band data.
-fn pair_r2(
-    k: &KernelRealization,
-    omega: &[f64],
-    a: &[f64],
-    b: &[f64],
-    a_inf: f64,
-) -> (f64, f64) {
+fn pair_r2(k: &KernelRealization, omega: &[f64], a: &[f64], b: &[f64], a_inf: f64) -> (f64, f64) {
     let resp: Vec<Complex64> = omega.iter().map(|&w| k.frequency_response(w)).collect();
     let a_fit: Vec<f64> = resp
         .iter()
@@ -969,9 +963,10 @@ fn fit_pair(
         if !(r2_a.is_finite() && r2_b.is_finite()) {
             continue;
         }
-        let better = best
-            .as_ref()
-            .map_or(true, |f| r2_a.min(r2_b) > f.r2_a.min(f.r2_b));
+        let better = match &best {
+            None => true,
+            Some(f) => r2_a.min(r2_b) > f.r2_a.min(f.r2_b),
+        };
         let done = r2_a >= options.r2_target && r2_b >= options.r2_target;
         if better || done {
             best = Some(PairFit { kernel, r2_a, r2_b });
@@ -1227,7 +1222,11 @@ impl KernelSet {
     fn expand(&self) -> Vec<Vec<Option<KernelRealization>>> {
         self.map
             .iter()
-            .map(|row| row.iter().map(|u| u.map(|u| self.unique[u].clone())).collect())
+            .map(|row| {
+                row.iter()
+                    .map(|u| u.map(|u| self.unique[u].clone()))
+                    .collect()
+            })
             .collect()
     }
 }
@@ -1344,7 +1343,10 @@ fn fitted_band(omega: &[f64], options: &RadiationFitOptions) -> Result<(f64, f64
     if idx.len() < 4 {
         return Err(bad_input(
             "RadiationFitOptions.omega_min/omega_max",
-            format!("band {lo}..{hi} rad/s holds {} grid points, needs >= 4", idx.len()),
+            format!(
+                "band {lo}..{hi} rad/s holds {} grid points, needs >= 4",
+                idx.len()
+            ),
         ));
     }
     Ok((omega[idx[0]], omega[idx[idx.len() - 1]], idx))
@@ -1397,7 +1399,14 @@ pub fn fit_radiation(
                     max_diag
                 }
             };
-            let rel = if reference > 0.0 {
+            // Diagonal terms are never negligible unless empty (their own reference is 1).
+            let rel = if i == j {
+                if diag_peaks[i] > 0.0 {
+                    1.0
+                } else {
+                    0.0
+                }
+            } else if reference > 0.0 {
                 peak(i, j) / reference
             } else {
                 0.0
@@ -1508,9 +1517,7 @@ fn symmetric_pair(
         .fold(0.0, f64::max)
         .max(1e-300);
     close(a_inf[(i, j)], a_inf[(j, i)], sa)
-        && added_mass
-            .iter()
-            .all(|m| close(m[(i, j)], m[(j, i)], sa))
+        && added_mass.iter().all(|m| close(m[(i, j)], m[(j, i)], sa))
         && damping.iter().all(|m| close(m[(i, j)], m[(j, i)], sb))
 }
 
