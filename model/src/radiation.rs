@@ -1667,8 +1667,25 @@ impl RadiationStateSpace {
 
     /// d(states)/dt for the velocity `input_velocity` (one per dof).
     pub fn derivative(&self, states: &[f64], input_velocity: &[f64]) -> Result<Vec<f64>> {
-        self.check(states, input_velocity, "input_velocity")?;
         let mut out = vec![0.0; self.n_states];
+        self.derivative_into(states, input_velocity, &mut out)?;
+        Ok(out)
+    }
+
+    /// [`Self::derivative`] into a caller-owned buffer (no allocation inside an RK4 stage).
+    pub fn derivative_into(
+        &self,
+        states: &[f64],
+        input_velocity: &[f64],
+        out: &mut [f64],
+    ) -> Result<()> {
+        self.check(states, input_velocity, "input_velocity")?;
+        if out.len() != self.n_states {
+            return Err(bad_input(
+                "derivative buffer",
+                format!("has {} entries, expected {}", out.len(), self.n_states),
+            ));
+        }
         for sb in &self.blocks {
             let u = input_velocity[sb.j];
             let o = sb.offset;
@@ -1680,7 +1697,7 @@ impl RadiationStateSpace {
                 }
             }
         }
-        Ok(out)
+        Ok(())
     }
 
     /// Memory force mu (one per dof) of the given states.

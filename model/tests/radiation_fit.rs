@@ -541,3 +541,44 @@ fn bad_inputs_are_errors() {
     assert!(fit_database(&db, &[7], &o).is_err());
     assert!(fit_database(&db, &[], &o).is_err());
 }
+
+#[test]
+fn non_rational_gaussian_damping_is_fitted_passively() {
+    // B(w): two Gaussian bumps (not a rational function); A(w) from Ogilvie through K(t).
+    use foilhull_model::radiation::{
+        added_mass_from_kernel, retardation_functions, HighFrequencyTail,
+    };
+    let omega = grid(0.05, 6.0, 120);
+    let bump = |w: f64, c: f64, s: f64, h: f64| h * (-(w - c).powi(2) / (2.0 * s * s)).exp();
+    let b: Vec<f64> = omega
+        .iter()
+        .map(|&w| (w * w / (w * w + 0.04)) * (bump(w, 1.0, 0.35, 4.0e5) + bump(w, 2.2, 0.6, 1.5e5)))
+        .collect();
+    let dt = std::f64::consts::PI / (20.0 * 6.0);
+    let times: Vec<f64> = (0..=6000).map(|k| k as f64 * dt).collect();
+    let k = retardation_functions(&omega, &b, &times, HighFrequencyTail::Zero).unwrap();
+    let a_inf = 5.0e5;
+    let a: Vec<DMatrix<f64>> = omega
+        .iter()
+        .map(|&w| DMatrix::from_element(1, 1, added_mass_from_kernel(dt, &k, a_inf, w).unwrap()))
+        .collect();
+    let bm: Vec<DMatrix<f64>> = b.iter().map(|&v| DMatrix::from_element(1, 1, v)).collect();
+    let a_inf_m = DMatrix::from_element(1, 1, a_inf);
+    let model = fit_radiation(&omega, &a, &bm, &a_inf_m, &RadiationFitOptions::default()).unwrap();
+    println!("{}", model.report());
+    let q = &model.quality.pairs[0];
+    assert!(q.r2_added_mass >= 0.99 && q.r2_damping >= 0.99, "{q:?}");
+    assert!(model.quality.passivity.passive);
+    // A stricter target needs a higher order; the fit there dips slightly below passivity and
+    // the residue perturbation restores it while keeping R^2 above 0.9999.
+    let strict = RadiationFitOptions {
+        r2_target: 0.99999,
+        max_order: 12,
+        ..Default::default()
+    };
+    let model = fit_radiation(&omega, &a, &bm, &a_inf_m, &strict).unwrap();
+    println!("{}", model.report());
+    let q = &model.quality.pairs[0];
+    assert!(q.r2_added_mass >= 0.9999 && q.r2_damping >= 0.9999, "{q:?}");
+    assert!(model.quality.passivity.passive);
+}
