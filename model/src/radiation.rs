@@ -604,8 +604,10 @@ impl KernelRealization {
         sum
     }
 
-    /// c^T A^{-1} (row vector as a column), needed by displacement-driven uses of the same
-    /// states (G(s) = K(s)/s). Exact per block.
+    /// c^T A^{-1} (row vector as a column), exact per block. Displacement-driven uses of the
+    /// same states: since (sI - A)^{-1}/s = A^{-1}[(sI - A)^{-1} - I/s] and K(0) = -c^T A^{-1} b
+    /// = 0 for a fitted kernel, G(s) = K(s)/s = (c^T A^{-1}) (sI - A)^{-1} b: the states driven
+    /// by x instead of xd, read out with this vector, give G * x.
     pub fn c_times_a_inverse(&self) -> DVector<f64> {
         let mut out = DVector::zeros(self.order());
         let mut k = 0;
@@ -1781,6 +1783,14 @@ pub struct ConvolutionRadiation {
     /// Samples pushed so far.
     count: usize,
     len: usize,
+}
+
+/// Default memory window of [`ConvolutionRadiation`] (s), as WEC-Sim.
+pub const DEFAULT_MEMORY_S: f64 = 60.0;
+
+/// Default convolution step pi/(10 w_max) (FRyDoM) for kernels resolved up to `omega_max`.
+pub fn default_convolution_step(omega_max: f64) -> Result<f64> {
+    Ok(PI / (10.0 * positive("omega_max", omega_max)?))
 }
 
 fn taper_weight(t: f64, t_mem: f64, fraction: f64) -> f64 {

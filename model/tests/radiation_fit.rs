@@ -3,7 +3,9 @@
 
 use foilhull_model::dof::{HEAVE, PITCH, ROLL, SHIP_DOFS, SWAY, YAW};
 use foilhull_model::hydrodynamics::HydroDatabase;
-use foilhull_model::radiation::{fit_database, fit_radiation, RadiationFitOptions};
+use foilhull_model::radiation::{
+    fit_database, fit_radiation, KernelRealization, RadiationFitOptions,
+};
 use nalgebra::{DMatrix, Matrix6};
 use num_complex::Complex64;
 use rand::{Rng, SeedableRng};
@@ -284,6 +286,10 @@ fn non_passive_data_are_detected_and_enforcement_is_reported() {
     // fit: the degraded R^2 of the coupling is reported, not hidden.
     assert!(p.passive && p.enforcement_iterations > 0);
     assert!(model.quality.pairs[1].r2_damping < 0.99);
+    // The perturbation keeps K(0) = 0.
+    for k in model.kernels.iter().flatten().flatten() {
+        assert!(k.transfer(Complex64::new(0.0, 0.0)).norm() < 1e-9 * 1.0e5);
+    }
 }
 
 #[test]
@@ -581,4 +587,55 @@ fn non_rational_gaussian_damping_is_fitted_passively() {
     let q = &model.quality.pairs[0];
     assert!(q.r2_added_mass >= 0.9999 && q.r2_damping >= 0.9999, "{q:?}");
     assert!(model.quality.passivity.passive);
+}
+
+#[test]
+fn integrated_kernel_uses_the_same_states_with_c_times_a_inverse() {
+    // G(s) = K(s)/s = (c^T A^-1)(sI - A)^-1 b holds because the fit imposes K(0) = 0.
+    let truth = heave_pitch_kernel();
+    let omega = grid(0.05, 6.0, 120);
+    let a_inf = DMatrix::from_row_slice(2, 2, &[4.0e5, -1.5e6, -1.5e6, 6.0e7]);
+    let (a, b) = truth.tables(&a_inf, &omega);
+    let model = fit_radiation(&omega, &a, &b, &a_inf, &RadiationFitOptions::default()).unwrap();
+    for k in model.kernels.iter().flatten().flatten() {
+        let g = k.c_times_a_inverse();
+        let as_output =
+            KernelRealization::from_blocks(k.blocks.clone(), g.iter().cloned().collect()).unwrap();
+        for &w in &[0.02, 0.3, 1.0, 4.0, 40.0] {
+            let expected = k.frequency_response(w) / Complex64::new(0.0, w);
+            let got = as_output.frequency_response(w);
+            assert!(
+                (got - expected).norm() < 1e-9 * expected.norm().max(1e-3),
+                "w = {w}: {got} vs {expected}"
+            );
+        }
+    }
+}
+
+#[test]
+fn lightly_damped_resonance_is_fitted() {
+    // A sharp peak (zeta = 0.08) on a broad background, as roll damping can look.
+    let truth = siso(&[
+        Section {
+            k: 5.0e4,
+            zeta: 0.08,
+            w0: 1.3,
+        },
+        Section {
+            k: 2.0e5,
+            zeta: 0.7,
+            w0: 0.9,
+        },
+    ]);
+    let omega = grid(0.05, 5.0, 200);
+    let a_inf = DMatrix::from_element(1, 1, 1.0e6);
+    let (a, b) = truth.tables(&a_inf, &omega);
+    let model = fit_radiation(&omega, &a, &b, &a_inf, &RadiationFitOptions::default()).unwrap();
+    println!("{}", model.report());
+    let q = &model.quality.pairs[0];
+    assert!(q.r2_added_mass >= 0.99 && q.r2_damping >= 0.99, "{q:?}");
+    assert!(model.quality.passivity.passive);
+    let k = model.kernels[0][0].as_ref().unwrap();
+    let peak = truth.response(1.3)[(0, 0)].norm();
+    assert!((k.frequency_response(1.3) - truth.response(1.3)[(0, 0)]).norm() < 0.05 * peak);
 }

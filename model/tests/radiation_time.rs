@@ -2,7 +2,8 @@
 //! vs direct convolution vs the analytic frequency-domain steady state.
 
 use foilhull_model::radiation::{
-    fit_radiation, ConvolutionRadiation, HighFrequencyTail, RadiationFitOptions, RadiationModel,
+    default_convolution_step, fit_radiation, ConvolutionRadiation, HighFrequencyTail,
+    RadiationFitOptions, RadiationModel, DEFAULT_MEMORY_S,
 };
 use nalgebra::DMatrix;
 use num_complex::Complex64;
@@ -250,4 +251,8 @@ fn convolution_rejects_bad_input() {
     assert!(
         ConvolutionRadiation::from_samples(0.1, vec![vec![Some(vec![1.0, 2.0]), None]]).is_err()
     );
+    let dt = default_convolution_step(5.0).unwrap();
+    assert!((dt - std::f64::consts::PI / 50.0).abs() < 1e-15);
+    assert!(default_convolution_step(f64::NAN).is_err());
+    assert!(ConvolutionRadiation::from_model(&m, dt, DEFAULT_MEMORY_S, 0.1).is_ok());
 }
