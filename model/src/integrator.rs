@@ -44,24 +44,24 @@ impl Rk4 {
 
     /// One RK4 step of length h from (t, y), in place.
     pub fn step<S: OdeSystem + ?Sized>(&mut self, system: &S, t: f64, y: &mut [f64], h: f64) {
-        let n = y.len();
-        self.resize(n);
+        self.resize(y.len());
         system.derivative(t, y, &mut self.k1);
-        for i in 0..n {
-            self.stage[i] = y[i] + 0.5 * h * self.k1[i];
-        }
+        axpy(&mut self.stage, y, 0.5 * h, &self.k1);
         system.derivative(t + 0.5 * h, &self.stage, &mut self.k2);
-        for i in 0..n {
-            self.stage[i] = y[i] + 0.5 * h * self.k2[i];
-        }
+        axpy(&mut self.stage, y, 0.5 * h, &self.k2);
         system.derivative(t + 0.5 * h, &self.stage, &mut self.k3);
-        for i in 0..n {
-            self.stage[i] = y[i] + h * self.k3[i];
-        }
+        axpy(&mut self.stage, y, h, &self.k3);
         system.derivative(t + h, &self.stage, &mut self.k4);
-        for i in 0..n {
-            y[i] += h / 6.0 * (self.k1[i] + 2.0 * (self.k2[i] + self.k3[i]) + self.k4[i]);
+        for (i, yi) in y.iter_mut().enumerate() {
+            *yi += h / 6.0 * (self.k1[i] + 2.0 * (self.k2[i] + self.k3[i]) + self.k4[i]);
         }
+    }
+}
+
+/// out = y + a k.
+fn axpy(out: &mut [f64], y: &[f64], a: f64, k: &[f64]) {
+    for ((o, yi), ki) in out.iter_mut().zip(y).zip(k) {
+        *o = yi + a * ki;
     }
 }
 

@@ -381,7 +381,7 @@ impl KernelGrid {
         positive("KernelGrid.dt", self.dt)?;
         positive("KernelGrid.t_max", self.t_max)?;
         let n = (self.t_max / self.dt).round();
-        if !(n >= 1.0 && n <= 1e7) {
+        if !(1.0..=1e7).contains(&n) {
             return Err(crate::error::invalid(
                 "KernelGrid.t_max",
                 self.t_max,
@@ -604,8 +604,10 @@ impl KernelRealization {
         sum
     }
 
-    /// c^T A^{-1} (row vector as a column), needed by displacement-driven uses of the same
-    /// states (G(s) = K(s)/s). Exact per block.
+    /// c^T A^{-1} (row vector as a column), exact per block. Displacement-driven uses of the
+    /// same states: since (sI - A)^{-1}/s = A^{-1}[(sI - A)^{-1} - I/s] and K(0) = -c^T A^{-1} b
+    /// = 0 for a fitted kernel, G(s) = K(s)/s = (c^T A^{-1}) (sI - A)^{-1} b: the states driven
+    /// by x instead of xd, read out with this vector, give G * x.
     pub fn c_times_a_inverse(&self) -> DVector<f64> {
         let mut out = DVector::zeros(self.order());
         let mut k = 0;
@@ -963,9 +965,10 @@ fn fit_pair(
         if !(r2_a.is_finite() && r2_b.is_finite()) {
             continue;
         }
-        let better = best
-            .as_ref()
-            .map_or(true, |f| r2_a.min(r2_b) > f.r2_a.min(f.r2_b));
+        let better = match &best {
+            None => true,
+            Some(f) => r2_a.min(r2_b) > f.r2_a.min(f.r2_b),
+        };
         let done = r2_a >= options.r2_target && r2_b >= options.r2_target;
         if better || done {
             best = Some(PairFit { kernel, r2_a, r2_b });
@@ -1398,7 +1401,14 @@ pub fn fit_radiation(
                     max_diag
                 }
             };
-            let rel = if reference > 0.0 {
+            // Diagonal terms are never negligible unless empty (their own reference is 1).
+            let rel = if i == j {
+                if diag_peaks[i] > 0.0 {
+                    1.0
+                } else {
+                    0.0
+                }
+            } else if reference > 0.0 {
                 peak(i, j) / reference
             } else {
                 0.0
@@ -1659,8 +1669,25 @@ impl RadiationStateSpace {
 
     /// d(states)/dt for the velocity `input_velocity` (one per dof).
     pub fn derivative(&self, states: &[f64], input_velocity: &[f64]) -> Result<Vec<f64>> {
-        self.check(states, input_velocity, "input_velocity")?;
         let mut out = vec![0.0; self.n_states];
+        self.derivative_into(states, input_velocity, &mut out)?;
+        Ok(out)
+    }
+
+    /// [`Self::derivative`] into a caller-owned buffer (no allocation inside an RK4 stage).
+    pub fn derivative_into(
+        &self,
+        states: &[f64],
+        input_velocity: &[f64],
+        out: &mut [f64],
+    ) -> Result<()> {
+        self.check(states, input_velocity, "input_velocity")?;
+        if out.len() != self.n_states {
+            return Err(bad_input(
+                "derivative buffer",
+                format!("has {} entries, expected {}", out.len(), self.n_states),
+            ));
+        }
         for sb in &self.blocks {
             let u = input_velocity[sb.j];
             let o = sb.offset;
@@ -1672,7 +1699,7 @@ impl RadiationStateSpace {
                 }
             }
         }
-        Ok(out)
+        Ok(())
     }
 
     /// Memory force mu (one per dof) of the given states.
@@ -1756,6 +1783,14 @@ pub struct ConvolutionRadiation {
     /// Samples pushed so far.
     count: usize,
     len: usize,
+}
+
+/// Default memory window of [`ConvolutionRadiation`] (s), as WEC-Sim.
+pub const DEFAULT_MEMORY_S: f64 = 60.0;
+
+/// Default convolution step pi/(10 w_max) (FRyDoM) for kernels resolved up to `omega_max`.
+pub fn default_convolution_step(omega_max: f64) -> Result<f64> {
+    Ok(PI / (10.0 * positive("omega_max", omega_max)?))
 }
 
 fn taper_weight(t: f64, t_mem: f64, fraction: f64) -> f64 {
