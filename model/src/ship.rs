@@ -3,8 +3,8 @@
 //!
 //! Time domain (Cummins, with Salvesen-Tuck-Faltinsen speed terms; notes section 2): with
 //! zero-speed kernel K0(s) = B0 + s (A0 - A0_inf) and L the speed operator (L35 = 1),
-//! (M + A_inf) xdd + [B_visc + U (A_inf L - L^T A_inf)] xd + [C - U^2 L^T A_inf L] x
-//!   + K0 * xd + U [K0 L - L^T K0] * x - U^2 L^T (K0/s) L * x = F_exc + F_ext,
+//! (M + A_inf) xdd + [B_visc + U (A_inf L - L^T A_inf)] xd + [C - U^2 L^T A_inf L] x +
+//! K0 * xd + U [K0 L - L^T K0] * x - U^2 L^T (K0/s) L * x = F_exc + F_ext,
 //! which is term by term the frequency-domain system of `frequency_domain` at w_e. Every
 //! kernel K0_ij is realised once (`radiation`) as c^T (sI - A)^{-1} b and driven by the
 //! displacement x_j: its state w then yields K0 * x = c^T w, K0 * xd = c^T A w + c^T b x_j and
@@ -583,9 +583,8 @@ impl ConvolutionMemory {
                 if b.iter().all(|v| *v == 0.0) {
                     continue;
                 }
-                for k in 0..n {
-                    kernel[i][j][k] =
-                        crate::radiation::retardation_function(&db.omega, &b, k as f64 * dt)?;
+                for (k, value) in kernel[i][j].iter_mut().enumerate() {
+                    *value = crate::radiation::retardation_function(&db.omega, &b, k as f64 * dt)?;
                 }
                 for k in 1..n {
                     kernel_integral[i][j][k] = kernel_integral[i][j][k - 1]
