@@ -400,7 +400,9 @@ impl SpreadingTable {
             let (a, b) = (u[i], u[i + 1]);
             let m = 0.5 * (a + b);
             acc += h / 6.0
-                * (spreading_density(s, a) + 4.0 * spreading_density(s, m) + spreading_density(s, b));
+                * (spreading_density(s, a)
+                    + 4.0 * spreading_density(s, m)
+                    + spreading_density(s, b));
             cdf.push(acc);
         }
         let total = acc;
@@ -412,7 +414,10 @@ impl SpreadingTable {
 
     /// u with F(u) = p, p in [0, 1] (linear inside a cell).
     fn quantile(&self, p: f64) -> f64 {
-        let i = self.cdf.partition_point(|&c| c < p).clamp(1, self.cdf.len() - 1);
+        let i = self
+            .cdf
+            .partition_point(|&c| c < p)
+            .clamp(1, self.cdf.len() - 1);
         let (c0, c1) = (self.cdf[i - 1], self.cdf[i]);
         let t = if c1 > c0 { (p - c0) / (c1 - c0) } else { 0.5 };
         self.u[i - 1] + t * (self.u[i] - self.u[i - 1])
@@ -429,7 +434,11 @@ impl SpreadingTable {
 pub fn wavenumber(omega: f64, water: &Water) -> Result<f64> {
     positive("wave.omega", omega)?;
     validate_water(water)?;
-    Ok(wavenumber_unchecked(omega, water.gravity_m_s2, water.depth_m))
+    Ok(wavenumber_unchecked(
+        omega,
+        water.gravity_m_s2,
+        water.depth_m,
+    ))
 }
 
 fn wavenumber_unchecked(omega: f64, g: f64, depth: f64) -> f64 {

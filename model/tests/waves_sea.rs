@@ -56,8 +56,16 @@ fn discrete_moments_match_the_spectrum() {
     for spectrum in [bretschneider(), jonswap()] {
         let f = field(&long_crested(spectrum, 200, 7), 0.0);
         let (lo, hi) = spectrum.band();
-        let w_min = f.components().iter().map(|c| c.omega_rad_s).fold(f64::MAX, f64::min);
-        let w_max = f.components().iter().map(|c| c.omega_rad_s).fold(0.0, f64::max);
+        let w_min = f
+            .components()
+            .iter()
+            .map(|c| c.omega_rad_s)
+            .fold(f64::MAX, f64::min);
+        let w_max = f
+            .components()
+            .iter()
+            .map(|c| c.omega_rad_s)
+            .fold(0.0, f64::max);
         assert!(w_min >= lo && w_max <= hi);
         let m0_band = band_moment(&spectrum, lo, hi, 0);
         // The band holds >= 99.5 % of the energy (analytic m0 of the spectrum).
@@ -72,13 +80,18 @@ fn discrete_moments_match_the_spectrum() {
             let exact = band_moment(&spectrum, lo, hi, n);
             assert!((mn / exact - 1.0).abs() < 0.005, "m{n}: {mn} vs {exact}");
         }
-        println!("band fraction {fraction:.5}, m0 ratio {:.3e}", m0 / m0_band - 1.0);
+        println!(
+            "band fraction {fraction:.5}, m0 ratio {:.3e}",
+            m0 / m0_band - 1.0
+        );
     }
 }
 
 fn record(f: &WaveField, duration_s: f64, dt: f64) -> Vec<f64> {
     let n = (duration_s / dt).round() as usize;
-    (0..n).map(|i| f.elevation(0.0, 0.0, i as f64 * dt)).collect()
+    (0..n)
+        .map(|i| f.elevation(0.0, 0.0, i as f64 * dt))
+        .collect()
 }
 
 fn hs_of_record(eta: &[f64]) -> f64 {
@@ -110,7 +123,11 @@ fn same_seed_same_sea_different_seed_different_sea() {
     let rb = record(&b, 200.0, 0.5);
     let rc = record(&c, 200.0, 0.5);
     assert!(ra.iter().zip(&rb).all(|(x, y)| x.to_bits() == y.to_bits()));
-    let differs = ra.iter().zip(&rc).filter(|(x, y)| (*x - *y).abs() > 1e-3).count();
+    let differs = ra
+        .iter()
+        .zip(&rc)
+        .filter(|(x, y)| (*x - *y).abs() > 1e-3)
+        .count();
     assert!(differs > ra.len() / 2);
     // The stream is pinned: first component of seed 42 (ChaCha8, libm), bit for bit.
     let c0 = a.components()[0];
@@ -232,8 +249,11 @@ fn short_crested_directional_energy_follows_cos2s() {
         );
     }
     // Energy-weighted circular moments vs E cos(m u) = s(s-1)..(s-m+1) / ((s+1)..(s+m)).
-    let cos_moment =
-        |m: usize| (0..m).map(|i| (s - i as f64) / (s + 1.0 + i as f64)).product::<f64>();
+    let cos_moment = |m: usize| {
+        (0..m)
+            .map(|i| (s - i as f64) / (s + 1.0 + i as f64))
+            .product::<f64>()
+    };
     let (mut c1, mut c2, mut s1) = (0.0, 0.0, 0.0);
     for (c, e) in comps.iter().zip(&shares) {
         let u = c.heading_rad - theta0;

@@ -41,7 +41,11 @@ fn bretschneider_moments_are_analytic() {
     }
     // Known ratio Tm01 = 0.772 Tp for Pierson-Moskowitz (m1/m0 = 1.25^0.25 Gamma(3/4) wp).
     let tm01 = 2.0 * PI * sp.moment(0) / sp.moment(1);
-    assert!((tm01 / 11.0 - 0.7718).abs() < 1e-4, "Tm01/Tp = {}", tm01 / 11.0);
+    assert!(
+        (tm01 / 11.0 - 0.7718).abs() < 1e-4,
+        "Tm01/Tp = {}",
+        tm01 / 11.0
+    );
     assert!(sp.moment(4).is_infinite());
 }
 
@@ -56,7 +60,10 @@ fn jonswap_is_normalised_to_hs_exactly() {
         };
         let m0 = quadrature_moment(&sp, 0);
         let hs = 4.0 * m0.sqrt();
-        assert!((hs - 4.0).abs() < 4e-6, "gamma {gamma}: Hs from quadrature {hs}");
+        assert!(
+            (hs - 4.0).abs() < 4e-6,
+            "gamma {gamma}: Hs from quadrature {hs}"
+        );
         assert!((sp.moment(0) - m0).abs() < 1e-6 * m0);
         for n in [1, 2] {
             let q = quadrature_moment(&sp, n);
@@ -125,7 +132,10 @@ fn spectra_peak_at_two_pi_over_tp() {
                 best_w = w;
             }
         }
-        assert!((best_w / wp - 1.0).abs() < 2e-4, "peak at {best_w}, wp {wp}");
+        assert!(
+            (best_w / wp - 1.0).abs() < 2e-4,
+            "peak at {best_w}, wp {wp}"
+        );
         assert!((sp.peak_frequency() - wp).abs() < 1e-15);
     }
 }
@@ -204,8 +214,10 @@ fn finite_depth_wavenumber_solves_the_dispersion_relation() {
 fn wavenumber_rejects_bad_input() {
     let e = wavenumber(-1.0, &Water::default()).unwrap_err();
     assert!(e.to_string().contains("wave.omega"));
-    let mut water = Water::default();
-    water.depth_m = f64::NAN;
+    let water = Water {
+        depth_m: f64::NAN,
+        ..Default::default()
+    };
     let e = wavenumber(1.0, &water).unwrap_err();
     assert!(e.to_string().contains("water.depth"));
 }
