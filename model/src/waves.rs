@@ -732,8 +732,33 @@ struct Line {
     ky: f64,
     cos_heading: f64,
     sin_heading: f64,
-    omega_e: f64,
+    /// e^{-2kh} (0 in deep water).
+    bed_reflection: f64,
+    /// 1 / (1 - e^{-2kh}) (1 in deep water).
+    inv_bed_factor: f64,
+    /// Encounter frequency in cycles per second, w_e / (2 pi).
+    cycles_per_s: f64,
     phase: f64,
+}
+
+/// Nearest integer of `c` (ties to even) by the 1.5 * 2^52 shift, plain f64 arithmetic;
+/// beyond 2^51 every f64 of interest is an integer already.
+fn nearest_integer(c: f64) -> f64 {
+    const SHIFT: f64 = 6_755_399_441_055_744.0; // 1.5 * 2^52
+    if c.abs() < 2_251_799_813_685_248.0 {
+        (c + SHIFT) - SHIFT
+    } else {
+        c
+    }
+}
+
+impl Line {
+    /// Time part w_e t + phi of the phase, with w_e t reduced to [-pi, pi] in turns first, so
+    /// that sin/cos see small arguments whatever t (cost and accuracy independent of time).
+    fn time_phase(&self, t: f64) -> f64 {
+        let cycles = self.cycles_per_s * t;
+        2.0 * PI * (cycles - nearest_integer(cycles)) + self.phase
+    }
 }
 
 /// A seaway in the ship frame, fully precomputed.
@@ -788,16 +813,17 @@ impl WaveProbe {
     }
 }
 
-/// Depth factors (cosh(k(z+h))/sinh(kh), sinh(k(z+h))/sinh(kh)) in overflow-free form; the
-/// deep-water limit is (e^{kz}, e^{kz}). `z` must already be clamped to [-h, 0].
-fn depth_factors(k: f64, z: f64, depth: f64) -> (f64, f64) {
-    let e1 = libm::exp(k * z);
-    if depth.is_infinite() {
-        return (e1, e1);
+/// Depth factors (cosh(k(z+h))/sinh(kh), sinh(k(z+h))/sinh(kh)) in overflow-free form
+/// ((e^{kz} +- e^{-2kh} e^{-kz}) / (1 - e^{-2kh})); the deep-water limit is (e^{kz}, e^{kz}).
+/// `z` must already be clamped to [-h, 0].
+fn depth_factors(l: &Line, z: f64) -> (f64, f64) {
+    let e1 = libm::exp(l.k * z);
+    if l.bed_reflection == 0.0 {
+        return (e1 * l.inv_bed_factor, e1 * l.inv_bed_factor);
     }
-    let e2 = libm::exp(-k * (z + 2.0 * depth));
-    let d = -libm::expm1(-2.0 * k * depth);
-    ((e1 + e2) / d, (e1 - e2) / d)
+    // e^{-2kh} > 0 means kh < 373, so e1 >= e^{-kh} > 0.
+    let e2 = l.bed_reflection / e1;
+    ((e1 + e2) * l.inv_bed_factor, (e1 - e2) * l.inv_bed_factor)
 }
 
 impl WaveField {
@@ -828,7 +854,10 @@ impl WaveField {
             .iter()
             .map(|c| {
                 let (sin_h, cos_h) = libm::sincos(c.heading_rad);
+                let two_kh = 2.0 * c.wavenumber_rad_m * depth;
                 Line {
+                    bed_reflection: libm::exp(-two_kh),
+                    inv_bed_factor: 1.0 / -libm::expm1(-two_kh),
                     amplitude: c.amplitude_m,
                     omega: c.omega_rad_s,
                     k: c.wavenumber_rad_m,
@@ -836,7 +865,7 @@ impl WaveField {
                     ky: c.wavenumber_rad_m * sin_h,
                     cos_heading: cos_h,
                     sin_heading: sin_h,
-                    omega_e: c.omega_encounter_rad_s,
+                    cycles_per_s: c.omega_encounter_rad_s / (2.0 * PI),
                     phase: c.phase_rad,
                 }
             })
@@ -893,7 +922,7 @@ impl WaveField {
         let sum: f64 = self
             .lines
             .iter()
-            .map(|l| l.amplitude * libm::cos(l.omega_e * t - (l.kx * x + l.ky * y) + l.phase))
+            .map(|l| l.amplitude * libm::cos(l.time_phase(t) - (l.kx * x + l.ky * y)))
             .sum();
         ramp * sum
     }
@@ -906,9 +935,9 @@ impl WaveField {
         let (mut uh_x, mut uh_y, mut uz) = (0.0, 0.0, 0.0);
         let (mut ah_x, mut ah_y, mut az) = (0.0, 0.0, 0.0);
         for l in &self.lines {
-            let psi = l.omega_e * t - (l.kx * x + l.ky * y) + l.phase;
+            let psi = l.time_phase(t) - (l.kx * x + l.ky * y);
             let (s, c) = libm::sincos(psi);
-            let (ch, sh) = depth_factors(l.k, z, self.depth_m);
+            let (ch, sh) = depth_factors(l, z);
             let aw = l.amplitude * l.omega;
             eta += l.amplitude * c;
             let uh = aw * ch * c;
@@ -929,23 +958,23 @@ impl WaveField {
         }
     }
 
-    /// Time factors at time t (allocates; see `update_time` to reuse a buffer).
-    pub fn time(&self, t: f64) -> WaveTime {
+    /// Time factors at time t (allocates; see `update_wave_time` to reuse a buffer).
+    pub fn wave_time(&self, t: f64) -> WaveTime {
         let mut wt = WaveTime::default();
-        self.update_time(t, &mut wt);
+        self.update_wave_time(t, &mut wt);
         wt
     }
 
     /// Refill `wt` with the time factors at t: one sin/cos per component, no allocation once
     /// `wt` has been filled by this field.
-    pub fn update_time(&self, t: f64, wt: &mut WaveTime) {
+    pub fn update_wave_time(&self, t: f64, wt: &mut WaveTime) {
         let (ramp, rate) = ramp_and_rate(self.ramp_time_s, t);
         wt.time_s = t;
         wt.ramp = ramp;
         wt.ramp_rate = rate;
         wt.phasors.clear();
         wt.phasors.extend(self.lines.iter().map(|l| {
-            let (s, c) = libm::sincos(l.omega_e * t + l.phase);
+            let (s, c) = libm::sincos(l.time_phase(t));
             Complex64::new(l.amplitude * c, l.amplitude * s)
         }));
     }
@@ -956,7 +985,7 @@ impl WaveField {
     pub fn elevation_phasors(&self, t: f64, out: &mut [Complex64]) {
         let ramp = self.ramp(t);
         for (o, l) in out.iter_mut().zip(&self.lines) {
-            let (s, c) = libm::sincos(l.omega_e * t + l.phase);
+            let (s, c) = libm::sincos(l.time_phase(t));
             *o = Complex64::new(ramp * l.amplitude * c, ramp * l.amplitude * s);
         }
     }
@@ -969,7 +998,7 @@ impl WaveField {
             .iter()
             .map(|l| {
                 let (s, c) = libm::sincos(l.kx * x + l.ky * y);
-                let (ch, sh) = depth_factors(l.k, zc, self.depth_m);
+                let (ch, sh) = depth_factors(l, zc);
                 (Complex64::new(c, -s), l.omega * ch, l.omega * sh)
             })
             .collect();

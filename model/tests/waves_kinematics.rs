@@ -350,10 +350,10 @@ fn probes_and_phasors_agree_with_direct_evaluation() {
         f.probe(0.0, -3.0, -5.8),
         f.probe(-4.0, 2.0, 0.5),
     ];
-    let mut wt = f.time(0.0);
+    let mut wt = f.wave_time(0.0);
     let mut phasors = vec![Complex64::new(0.0, 0.0); f.components().len()];
     for t in [0.0, 3.0, 14.9, 15.0, 600.0, 10_800.0] {
-        f.update_time(t, &mut wt);
+        f.update_wave_time(t, &mut wt);
         for p in &probes {
             let [x, y, z] = p.position();
             let (a, b) = (f.kinematics(x, y, z, t), f.probe_kinematics(p, &wt));
