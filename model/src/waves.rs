@@ -49,8 +49,11 @@
 //! repetition of the sea) and carries the exact energy of its bin: a_j = sqrt(2 int_bin S dw),
 //! so the discrete m0 equals the band energy whatever N and the jitter. Phases are uniform in
 //! [0, 2 pi). All random numbers come from `ChaCha8Rng::seed_from_u64(seed)` through an explicit
-//! 53-bit conversion, and every transcendental function is the pure-Rust `libm`, so a seed gives
-//! the same sea bit for bit on every machine.
+//! 53-bit conversion, and every transcendental function of this module is the pure-Rust `libm`
+//! (no fused multiply-add, no platform maths library), so a seed gives the same sea bit for bit
+//! on every machine. The one exception is cos(heading) inside
+//! `hydrodynamics::encounter_frequency` (std, i.e. the platform's cos), which is exact for head
+//! and following seas and within 1 ulp otherwise.
 //!
 //! Short-crested seas (cos-2s spreading, `D(u) = Gamma(s+1)/(2 sqrt(pi) Gamma(s+1/2))
 //! cos^{2s}(u/2)`, u = theta - theta0 in [-pi, pi]): single-summation method, each frequency
@@ -62,7 +65,9 @@
 //! frequency-direction association is random.
 //!
 //! Cost: a [`WaveField`] precomputes everything at construction; every evaluation is O(N),
-//! independent of simulated time, with no growing buffers. For many points at one time, build
+//! independent of simulated time, with no growing buffers. The time part w_e t of each phase is
+//! reduced in turns (f_e t minus its nearest integer, f_e = w_e / 2 pi) before sin/cos, so the
+//! arguments stay small and cost and accuracy do not drift with t. For many points at one time, build
 //! [`WaveProbe`]s once (spatial phase and depth factors of a ship-fixed point) and a
 //! [`WaveTime`] per time step (one sin/cos per component); each probe then costs a few
 //! multiply-adds per component and no transcendental function.
@@ -383,8 +388,19 @@ pub fn spreading_density(s: f64, u: f64) -> f64 {
 
 /// Tabulated cumulative distribution of the spreading density, for quantiles.
 struct SpreadingTable {
+    s: f64,
     u: Vec<f64>,
     cdf: Vec<f64>,
+    /// Integral of the density over [-pi, pi] by the table's rule (1 up to quadrature error).
+    total: f64,
+}
+
+/// Simpson integral of the spreading density over [a, b].
+fn spreading_simpson(s: f64, a: f64, b: f64) -> f64 {
+    (b - a) / 6.0
+        * (spreading_density(s, a)
+            + 4.0 * spreading_density(s, 0.5 * (a + b))
+            + spreading_density(s, b))
 }
 
 impl SpreadingTable {
@@ -396,31 +412,33 @@ impl SpreadingTable {
         cdf.push(0.0);
         let mut acc = 0.0;
         for i in 0..n {
-            // Simpson on each cell.
-            let (a, b) = (u[i], u[i + 1]);
-            let m = 0.5 * (a + b);
-            acc += h / 6.0
-                * (spreading_density(s, a)
-                    + 4.0 * spreading_density(s, m)
-                    + spreading_density(s, b));
+            acc += spreading_simpson(s, u[i], u[i + 1]);
             cdf.push(acc);
         }
         let total = acc;
         for c in cdf.iter_mut() {
             *c /= total;
         }
-        Self { u, cdf }
+        Self { s, u, cdf, total }
     }
 
-    /// u with F(u) = p, p in [0, 1] (linear inside a cell).
+    /// u with F(u) = p, p in [0, 1]: linear inside a cell, then one Newton step on F
+    /// (F from the cell's left edge by Simpson, F' = D).
     fn quantile(&self, p: f64) -> f64 {
         let i = self
             .cdf
             .partition_point(|&c| c < p)
             .clamp(1, self.cdf.len() - 1);
+        let (a, b) = (self.u[i - 1], self.u[i]);
         let (c0, c1) = (self.cdf[i - 1], self.cdf[i]);
         let t = if c1 > c0 { (p - c0) / (c1 - c0) } else { 0.5 };
-        self.u[i - 1] + t * (self.u[i] - self.u[i - 1])
+        let q = a + t * (b - a);
+        let d = spreading_density(self.s, q) / self.total;
+        if !(d > 0.0) {
+            return q;
+        }
+        let f = c0 + spreading_simpson(self.s, a, q) / self.total;
+        (q - (f - p) / d).clamp(a, b)
     }
 }
 
@@ -609,6 +627,32 @@ fn spread_directions(s: f64, energies: &[f64], rng: &mut ChaCha8Rng) -> Vec<f64>
 }
 
 impl SeaState {
+    /// Long-crested sea with the default number of components.
+    pub fn long_crested(spectrum: Spectrum, heading_rad: f64, seed: u64) -> Self {
+        SeaState::LongCrested {
+            spectrum,
+            heading_rad,
+            components: DEFAULT_COMPONENTS,
+            seed,
+        }
+    }
+
+    /// Short-crested sea with the default number of components.
+    pub fn short_crested(
+        spectrum: Spectrum,
+        heading_rad: f64,
+        spreading_s: f64,
+        seed: u64,
+    ) -> Self {
+        SeaState::ShortCrested {
+            spectrum,
+            heading_rad,
+            spreading_s,
+            components: DEFAULT_COMPONENTS,
+            seed,
+        }
+    }
+
     /// Check the parameters; errors name "wave.amplitude", "wave.period", "wave.heading",
     /// "wave.Hs", "wave.Tp", "wave.gamma", "wave.components", "wave.spreading".
     pub fn validate(&self) -> Result<()> {
@@ -1051,9 +1095,20 @@ mod tests {
 
     #[test]
     fn spreading_quantiles_invert_the_table() {
-        let t = SpreadingTable::new(4.0);
-        assert!(t.quantile(0.5).abs() < 1e-9);
-        assert!((t.quantile(0.0) + PI).abs() < 1e-9);
-        assert!((t.quantile(1.0) - PI).abs() < 1e-9);
+        for s in [0.0, 4.0, 300.0] {
+            let t = SpreadingTable::new(s);
+            assert!(t.quantile(0.5).abs() < 1e-9);
+            for p in [0.01, 0.2, 0.37, 0.8, 0.99] {
+                // F(q) by an independent midpoint quadrature of D from -pi to q.
+                let q = t.quantile(p);
+                let m = 100_000;
+                let h = (q + PI) / m as f64;
+                let f: f64 = (0..m)
+                    .map(|i| spreading_density(s, -PI + (i as f64 + 0.5) * h))
+                    .sum::<f64>()
+                    * h;
+                assert!((f - p).abs() < 1e-6, "s {s} p {p}: F(q) = {f}");
+            }
+        }
     }
 }

@@ -24,6 +24,14 @@ fn jonswap() -> Spectrum {
     }
 }
 
+#[test]
+fn default_helpers_use_200_components() {
+    let sea = SeaState::long_crested(bretschneider(), HEAD, 1);
+    assert_eq!(field(&sea, 0.0).components().len(), 200);
+    let sea = SeaState::short_crested(bretschneider(), HEAD, 4.0, 1);
+    assert_eq!(field(&sea, 0.0).components().len(), 200);
+}
+
 fn long_crested(spectrum: Spectrum, components: usize, seed: u64) -> SeaState {
     SeaState::LongCrested {
         spectrum,
@@ -129,12 +137,20 @@ fn same_seed_same_sea_different_seed_different_sea() {
         .filter(|(x, y)| (*x - *y).abs() > 1e-3)
         .count();
     assert!(differs > ra.len() / 2);
-    // The stream is pinned: first component of seed 42 (ChaCha8, libm), bit for bit.
+    // The stream is pinned (ChaCha8Rng::seed_from_u64, explicit 53-bit floats, libm): the
+    // first component of seed 42 and one elevation, bit for bit, as produced when written.
     let c0 = a.components()[0];
     println!(
-        "seed 42 component 0: w {:e} a {:e} phase {:e}",
-        c0.omega_rad_s, c0.amplitude_m, c0.phase_rad
+        "seed 42 component 0: w {:e} a {:e} phase {:e}; eta(0,0,123.4) {:e}",
+        c0.omega_rad_s,
+        c0.amplitude_m,
+        c0.phase_rad,
+        a.elevation(0.0, 0.0, 123.4)
     );
+    assert_eq!(c0.omega_rad_s, 3.909570587684908e-1);
+    assert_eq!(c0.amplitude_m, 6.718212760440946e-2);
+    assert_eq!(c0.phase_rad, 5.970756479261842e0);
+    assert_eq!(a.elevation(0.0, 0.0, 123.4), 1.5812770366610847e0);
 }
 
 #[test]
