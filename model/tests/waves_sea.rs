@@ -350,3 +350,20 @@ fn short_crested_sea_varies_across_the_crest() {
     assert!(dl < 1e-9);
     assert!(ds > 0.5);
 }
+
+#[test]
+fn the_largest_component_count_is_accepted() {
+    let sea = SeaState::ShortCrested {
+        spectrum: jonswap(),
+        heading_rad: HEAD,
+        spreading_s: 10.0,
+        components: foilhull_model::waves::MAX_COMPONENTS,
+        seed: 8,
+    };
+    let f = field(&sea, SPEED);
+    assert_eq!(f.components().len(), 100_000);
+    let (lo, hi) = jonswap().band();
+    let m0_band = band_moment(&jonswap(), lo, hi, 0);
+    assert!((f.discrete_moment(0) / m0_band - 1.0).abs() < 1e-6);
+    assert!(f.elevation(0.0, 0.0, 10.0).is_finite());
+}
