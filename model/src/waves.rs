@@ -49,8 +49,11 @@
 //! repetition of the sea) and carries the exact energy of its bin: a_j = sqrt(2 int_bin S dw),
 //! so the discrete m0 equals the band energy whatever N and the jitter. Phases are uniform in
 //! [0, 2 pi). All random numbers come from `ChaCha8Rng::seed_from_u64(seed)` through an explicit
-//! 53-bit conversion, and every transcendental function is the pure-Rust `libm`, so a seed gives
-//! the same sea bit for bit on every machine.
+//! 53-bit conversion, and every transcendental function of this module is the pure-Rust `libm`
+//! (no fused multiply-add, no platform maths library), so a seed gives the same sea bit for bit
+//! on every machine. The one exception is cos(heading) inside
+//! `hydrodynamics::encounter_frequency` (std, i.e. the platform's cos), which is exact for head
+//! and following seas and within 1 ulp otherwise.
 //!
 //! Short-crested seas (cos-2s spreading, `D(u) = Gamma(s+1)/(2 sqrt(pi) Gamma(s+1/2))
 //! cos^{2s}(u/2)`, u = theta - theta0 in [-pi, pi]): single-summation method, each frequency
@@ -62,7 +65,9 @@
 //! frequency-direction association is random.
 //!
 //! Cost: a [`WaveField`] precomputes everything at construction; every evaluation is O(N),
-//! independent of simulated time, with no growing buffers. For many points at one time, build
+//! independent of simulated time, with no growing buffers. The time part w_e t of each phase is
+//! reduced in turns (f_e t minus its nearest integer, f_e = w_e / 2 pi) before sin/cos, so the
+//! arguments stay small and cost and accuracy do not drift with t. For many points at one time, build
 //! [`WaveProbe`]s once (spatial phase and depth factors of a ship-fixed point) and a
 //! [`WaveTime`] per time step (one sin/cos per component); each probe then costs a few
 //! multiply-adds per component and no transcendental function.
@@ -383,8 +388,19 @@ pub fn spreading_density(s: f64, u: f64) -> f64 {
 
 /// Tabulated cumulative distribution of the spreading density, for quantiles.
 struct SpreadingTable {
+    s: f64,
     u: Vec<f64>,
     cdf: Vec<f64>,
+    /// Integral of the density over [-pi, pi] by the table's rule (1 up to quadrature error).
+    total: f64,
+}
+
+/// Simpson integral of the spreading density over [a, b].
+fn spreading_simpson(s: f64, a: f64, b: f64) -> f64 {
+    (b - a) / 6.0
+        * (spreading_density(s, a)
+            + 4.0 * spreading_density(s, 0.5 * (a + b))
+            + spreading_density(s, b))
 }
 
 impl SpreadingTable {
@@ -396,31 +412,33 @@ impl SpreadingTable {
         cdf.push(0.0);
         let mut acc = 0.0;
         for i in 0..n {
-            // Simpson on each cell.
-            let (a, b) = (u[i], u[i + 1]);
-            let m = 0.5 * (a + b);
-            acc += h / 6.0
-                * (spreading_density(s, a)
-                    + 4.0 * spreading_density(s, m)
-                    + spreading_density(s, b));
+            acc += spreading_simpson(s, u[i], u[i + 1]);
             cdf.push(acc);
         }
         let total = acc;
         for c in cdf.iter_mut() {
             *c /= total;
         }
-        Self { u, cdf }
+        Self { s, u, cdf, total }
     }
 
-    /// u with F(u) = p, p in [0, 1] (linear inside a cell).
+    /// u with F(u) = p, p in [0, 1]: linear inside a cell, then one Newton step on F
+    /// (F from the cell's left edge by Simpson, F' = D).
     fn quantile(&self, p: f64) -> f64 {
         let i = self
             .cdf
             .partition_point(|&c| c < p)
             .clamp(1, self.cdf.len() - 1);
+        let (a, b) = (self.u[i - 1], self.u[i]);
         let (c0, c1) = (self.cdf[i - 1], self.cdf[i]);
         let t = if c1 > c0 { (p - c0) / (c1 - c0) } else { 0.5 };
-        self.u[i - 1] + t * (self.u[i] - self.u[i - 1])
+        let q = a + t * (b - a);
+        let d = spreading_density(self.s, q) / self.total;
+        if !(d > 0.0) {
+            return q;
+        }
+        let f = c0 + spreading_simpson(self.s, a, q) / self.total;
+        (q - (f - p) / d).clamp(a, b)
     }
 }
 
@@ -609,6 +627,32 @@ fn spread_directions(s: f64, energies: &[f64], rng: &mut ChaCha8Rng) -> Vec<f64>
 }
 
 impl SeaState {
+    /// Long-crested sea with the default number of components.
+    pub fn long_crested(spectrum: Spectrum, heading_rad: f64, seed: u64) -> Self {
+        SeaState::LongCrested {
+            spectrum,
+            heading_rad,
+            components: DEFAULT_COMPONENTS,
+            seed,
+        }
+    }
+
+    /// Short-crested sea with the default number of components.
+    pub fn short_crested(
+        spectrum: Spectrum,
+        heading_rad: f64,
+        spreading_s: f64,
+        seed: u64,
+    ) -> Self {
+        SeaState::ShortCrested {
+            spectrum,
+            heading_rad,
+            spreading_s,
+            components: DEFAULT_COMPONENTS,
+            seed,
+        }
+    }
+
     /// Check the parameters; errors name "wave.amplitude", "wave.period", "wave.heading",
     /// "wave.Hs", "wave.Tp", "wave.gamma", "wave.components", "wave.spreading".
     pub fn validate(&self) -> Result<()> {
@@ -732,8 +776,33 @@ struct Line {
     ky: f64,
     cos_heading: f64,
     sin_heading: f64,
-    omega_e: f64,
+    /// e^{-2kh} (0 in deep water).
+    bed_reflection: f64,
+    /// 1 / (1 - e^{-2kh}) (1 in deep water).
+    inv_bed_factor: f64,
+    /// Encounter frequency in cycles per second, w_e / (2 pi).
+    cycles_per_s: f64,
     phase: f64,
+}
+
+/// Nearest integer of `c` (ties to even) by the 1.5 * 2^52 shift, plain f64 arithmetic;
+/// beyond 2^51 every f64 of interest is an integer already.
+fn nearest_integer(c: f64) -> f64 {
+    const SHIFT: f64 = 6_755_399_441_055_744.0; // 1.5 * 2^52
+    if c.abs() < 2_251_799_813_685_248.0 {
+        (c + SHIFT) - SHIFT
+    } else {
+        c
+    }
+}
+
+impl Line {
+    /// Time part w_e t + phi of the phase, with w_e t reduced to [-pi, pi] in turns first, so
+    /// that sin/cos see small arguments whatever t (cost and accuracy independent of time).
+    fn time_phase(&self, t: f64) -> f64 {
+        let cycles = self.cycles_per_s * t;
+        2.0 * PI * (cycles - nearest_integer(cycles)) + self.phase
+    }
 }
 
 /// A seaway in the ship frame, fully precomputed.
@@ -788,16 +857,17 @@ impl WaveProbe {
     }
 }
 
-/// Depth factors (cosh(k(z+h))/sinh(kh), sinh(k(z+h))/sinh(kh)) in overflow-free form; the
-/// deep-water limit is (e^{kz}, e^{kz}). `z` must already be clamped to [-h, 0].
-fn depth_factors(k: f64, z: f64, depth: f64) -> (f64, f64) {
-    let e1 = libm::exp(k * z);
-    if depth.is_infinite() {
-        return (e1, e1);
+/// Depth factors (cosh(k(z+h))/sinh(kh), sinh(k(z+h))/sinh(kh)) in overflow-free form
+/// ((e^{kz} +- e^{-2kh} e^{-kz}) / (1 - e^{-2kh})); the deep-water limit is (e^{kz}, e^{kz}).
+/// `z` must already be clamped to [-h, 0].
+fn depth_factors(l: &Line, z: f64) -> (f64, f64) {
+    let e1 = libm::exp(l.k * z);
+    if l.bed_reflection == 0.0 {
+        return (e1 * l.inv_bed_factor, e1 * l.inv_bed_factor);
     }
-    let e2 = libm::exp(-k * (z + 2.0 * depth));
-    let d = -libm::expm1(-2.0 * k * depth);
-    ((e1 + e2) / d, (e1 - e2) / d)
+    // e^{-2kh} > 0 means kh < 373, so e1 >= e^{-kh} > 0.
+    let e2 = l.bed_reflection / e1;
+    ((e1 + e2) * l.inv_bed_factor, (e1 - e2) * l.inv_bed_factor)
 }
 
 impl WaveField {
@@ -828,7 +898,10 @@ impl WaveField {
             .iter()
             .map(|c| {
                 let (sin_h, cos_h) = libm::sincos(c.heading_rad);
+                let two_kh = 2.0 * c.wavenumber_rad_m * depth;
                 Line {
+                    bed_reflection: libm::exp(-two_kh),
+                    inv_bed_factor: 1.0 / -libm::expm1(-two_kh),
                     amplitude: c.amplitude_m,
                     omega: c.omega_rad_s,
                     k: c.wavenumber_rad_m,
@@ -836,7 +909,7 @@ impl WaveField {
                     ky: c.wavenumber_rad_m * sin_h,
                     cos_heading: cos_h,
                     sin_heading: sin_h,
-                    omega_e: c.omega_encounter_rad_s,
+                    cycles_per_s: c.omega_encounter_rad_s / (2.0 * PI),
                     phase: c.phase_rad,
                 }
             })
@@ -893,7 +966,7 @@ impl WaveField {
         let sum: f64 = self
             .lines
             .iter()
-            .map(|l| l.amplitude * libm::cos(l.omega_e * t - (l.kx * x + l.ky * y) + l.phase))
+            .map(|l| l.amplitude * libm::cos(l.time_phase(t) - (l.kx * x + l.ky * y)))
             .sum();
         ramp * sum
     }
@@ -906,9 +979,9 @@ impl WaveField {
         let (mut uh_x, mut uh_y, mut uz) = (0.0, 0.0, 0.0);
         let (mut ah_x, mut ah_y, mut az) = (0.0, 0.0, 0.0);
         for l in &self.lines {
-            let psi = l.omega_e * t - (l.kx * x + l.ky * y) + l.phase;
+            let psi = l.time_phase(t) - (l.kx * x + l.ky * y);
             let (s, c) = libm::sincos(psi);
-            let (ch, sh) = depth_factors(l.k, z, self.depth_m);
+            let (ch, sh) = depth_factors(l, z);
             let aw = l.amplitude * l.omega;
             eta += l.amplitude * c;
             let uh = aw * ch * c;
@@ -929,23 +1002,23 @@ impl WaveField {
         }
     }
 
-    /// Time factors at time t (allocates; see `update_time` to reuse a buffer).
-    pub fn time(&self, t: f64) -> WaveTime {
+    /// Time factors at time t (allocates; see `update_wave_time` to reuse a buffer).
+    pub fn wave_time(&self, t: f64) -> WaveTime {
         let mut wt = WaveTime::default();
-        self.update_time(t, &mut wt);
+        self.update_wave_time(t, &mut wt);
         wt
     }
 
     /// Refill `wt` with the time factors at t: one sin/cos per component, no allocation once
     /// `wt` has been filled by this field.
-    pub fn update_time(&self, t: f64, wt: &mut WaveTime) {
+    pub fn update_wave_time(&self, t: f64, wt: &mut WaveTime) {
         let (ramp, rate) = ramp_and_rate(self.ramp_time_s, t);
         wt.time_s = t;
         wt.ramp = ramp;
         wt.ramp_rate = rate;
         wt.phasors.clear();
         wt.phasors.extend(self.lines.iter().map(|l| {
-            let (s, c) = libm::sincos(l.omega_e * t + l.phase);
+            let (s, c) = libm::sincos(l.time_phase(t));
             Complex64::new(l.amplitude * c, l.amplitude * s)
         }));
     }
@@ -956,7 +1029,7 @@ impl WaveField {
     pub fn elevation_phasors(&self, t: f64, out: &mut [Complex64]) {
         let ramp = self.ramp(t);
         for (o, l) in out.iter_mut().zip(&self.lines) {
-            let (s, c) = libm::sincos(l.omega_e * t + l.phase);
+            let (s, c) = libm::sincos(l.time_phase(t));
             *o = Complex64::new(ramp * l.amplitude * c, ramp * l.amplitude * s);
         }
     }
@@ -969,7 +1042,7 @@ impl WaveField {
             .iter()
             .map(|l| {
                 let (s, c) = libm::sincos(l.kx * x + l.ky * y);
-                let (ch, sh) = depth_factors(l.k, zc, self.depth_m);
+                let (ch, sh) = depth_factors(l, zc);
                 (Complex64::new(c, -s), l.omega * ch, l.omega * sh)
             })
             .collect();
@@ -1022,9 +1095,20 @@ mod tests {
 
     #[test]
     fn spreading_quantiles_invert_the_table() {
-        let t = SpreadingTable::new(4.0);
-        assert!(t.quantile(0.5).abs() < 1e-9);
-        assert!((t.quantile(0.0) + PI).abs() < 1e-9);
-        assert!((t.quantile(1.0) - PI).abs() < 1e-9);
+        for s in [0.0, 4.0, 300.0] {
+            let t = SpreadingTable::new(s);
+            assert!(t.quantile(0.5).abs() < 1e-9);
+            for p in [0.01, 0.2, 0.37, 0.8, 0.99] {
+                // F(q) by an independent midpoint quadrature of D from -pi to q.
+                let q = t.quantile(p);
+                let m = 100_000;
+                let h = (q + PI) / m as f64;
+                let f: f64 = (0..m)
+                    .map(|i| spreading_density(s, -PI + (i as f64 + 0.5) * h))
+                    .sum::<f64>()
+                    * h;
+                assert!((f - p).abs() < 1e-6, "s {s} p {p}: F(q) = {f}");
+            }
+        }
     }
 }

@@ -214,8 +214,10 @@ fn finite_depth_wavenumber_solves_the_dispersion_relation() {
 fn wavenumber_rejects_bad_input() {
     let e = wavenumber(-1.0, &Water::default()).unwrap_err();
     assert!(e.to_string().contains("wave.omega"));
-    let mut water = Water::default();
-    water.depth_m = f64::NAN;
+    let water = Water {
+        depth_m: f64::NAN,
+        ..Default::default()
+    };
     let e = wavenumber(1.0, &water).unwrap_err();
     assert!(e.to_string().contains("water.depth"));
 }
