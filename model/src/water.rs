@@ -78,7 +78,7 @@ mod tests {
     #[test]
     fn dispersion_relation_holds_in_deep_and_finite_depth() {
         let deep = Water::default();
-        assert_eq!(deep.wavenumber(0.8), 0.64 / GRAVITY);
+        assert_eq!(deep.wavenumber(0.8), 0.8 * 0.8 / GRAVITY);
         for &h in &[2.0, 10.0, 50.0] {
             let w = Water::new(1025.0, h).unwrap();
             for &omega in &[0.1, 0.5, 1.0, 3.0] {
