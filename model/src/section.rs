@@ -456,11 +456,15 @@ fn check_inputs(form: &LewisForm, omega: f64, water: &Water) -> Result<()> {
 }
 
 /// Potentials and coefficients at `omega` (rad/s), solved directly (K Ms <= KMS_MAX).
-fn solve_direct(form: &LewisForm, omega: f64, water: &Water) -> Result<SectionSolution> {
+fn solve_direct(
+    form: &LewisForm,
+    nodes: &[ContourNode],
+    omega: f64,
+    water: &Water,
+) -> Result<SectionSolution> {
     let rho = water.density_kg_m3;
     let g = water.gravity_m_s2;
     let k = omega * omega / g;
-    let nodes = contour_nodes(form);
     let (psi_heave, psi_sway, psi_roll) = body_stream_functions(&nodes);
     let heave = solve_class(form, &nodes, k, Symmetry::Symmetric, &[psi_heave])?;
     let anti = solve_class(
@@ -561,26 +565,66 @@ fn extrapolate_short_waves(
     }
 }
 
+/// A Lewis section ready to be solved at many frequencies: its contour nodes and its
+/// infinite-frequency solution are computed once.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SectionSolver {
+    form: LewisForm,
+    water: Water,
+    nodes: Vec<ContourNode>,
+    infinite: SectionSolution,
+}
+
+impl SectionSolver {
+    pub fn new(form: &LewisForm, water: &Water) -> Result<Self> {
+        check_inputs(form, 1.0, water)?;
+        let nodes = contour_nodes(form);
+        let infinite = solve_infinite(&nodes, water);
+        Ok(Self {
+            form: *form,
+            water: *water,
+            nodes,
+            infinite,
+        })
+    }
+
+    /// The Gauss nodes the potentials refer to.
+    pub fn nodes(&self) -> &[ContourNode] {
+        &self.nodes
+    }
+
+    /// Infinite-frequency solution (damping and wave amplitudes zero).
+    pub fn infinite(&self) -> &SectionSolution {
+        &self.infinite
+    }
+
+    /// Potentials and coefficients at `omega` (rad/s).
+    pub fn solve(&self, omega: f64) -> Result<SectionSolution> {
+        positive("omega", omega)?;
+        let (form, water, nodes) = (&self.form, &self.water, &self.nodes);
+        let k = omega * omega / water.gravity_m_s2;
+        let kms = k * form.scale_m;
+        if kms <= KMS_MAX {
+            return solve_direct(form, nodes, omega, water);
+        }
+        let omega0 = (KMS_MAX / form.scale_m * water.gravity_m_s2).sqrt();
+        let at_k0 = solve_direct(form, nodes, omega0, water)?;
+        let below_k0 = solve_direct(form, nodes, omega0 / 1.3f64.sqrt(), water)?;
+        Ok(extrapolate_short_waves(
+            &at_k0,
+            &below_k0,
+            &self.infinite,
+            KMS_MAX / kms,
+            omega,
+            water,
+        ))
+    }
+}
+
 /// Potentials (at `contour_nodes(form)`) and coefficients of `form` at `omega` (rad/s).
 pub fn section_solution(form: &LewisForm, omega: f64, water: &Water) -> Result<SectionSolution> {
     check_inputs(form, omega, water)?;
-    let k = omega * omega / water.gravity_m_s2;
-    let kms = k * form.scale_m;
-    if kms <= KMS_MAX {
-        return solve_direct(form, omega, water);
-    }
-    let omega0 = (KMS_MAX / form.scale_m * water.gravity_m_s2).sqrt();
-    let at_k0 = solve_direct(form, omega0, water)?;
-    let below_k0 = solve_direct(form, omega0 / 1.3f64.sqrt(), water)?;
-    let infinite = solve_infinite(form, water);
-    Ok(extrapolate_short_waves(
-        &at_k0,
-        &below_k0,
-        &infinite,
-        KMS_MAX / kms,
-        omega,
-        water,
-    ))
+    SectionSolver::new(form, water)?.solve(omega)
 }
 
 /// 2D coefficients per unit length of `form` at `omega` (rad/s); roll about (y=0, z=0).
@@ -593,9 +637,8 @@ pub fn section_coefficients(
 }
 
 /// Infinite-frequency solution (phi = 0 on the free surface); damping and wave ratios 0.
-fn solve_infinite(form: &LewisForm, water: &Water) -> SectionSolution {
+fn solve_infinite(nodes: &[ContourNode], water: &Water) -> SectionSolution {
     let rho = water.density_kg_m3;
-    let nodes = contour_nodes(form);
     let (psi_heave, psi_sway, psi_roll) = body_stream_functions(&nodes);
     let n_terms = 16;
     let powers = power_table(&nodes, 2 * n_terms + 2);
@@ -656,12 +699,12 @@ fn solve_infinite(form: &LewisForm, water: &Water) -> SectionSolution {
 
 /// Infinite-frequency added masses per unit length (damping and wave ratios are zero).
 pub fn section_coefficients_infinite(form: &LewisForm, water: &Water) -> SectionCoefficients {
-    solve_infinite(form, water).coefficients
+    solve_infinite(&contour_nodes(form), water).coefficients
 }
 
 /// Infinite-frequency potentials at `contour_nodes(form)` with their coefficients.
 pub fn section_solution_infinite(form: &LewisForm, water: &Water) -> SectionSolution {
-    solve_infinite(form, water)
+    solve_infinite(&contour_nodes(form), water)
 }
 
 #[cfg(test)]

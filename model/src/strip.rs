@@ -1,1 +1,502 @@
-//! Strip theory at forward speed (Salvesen-Tuck-Faltinsen): the hull's HydroDatabase from its sections.
+//! Strip theory at forward speed (Salvesen-Tuck-Faltinsen 1970): the hull's
+//! `HydroDatabase` from its Lewis sections.
+//!
+//! Frames and signs as DESIGN.md: x forward, y to port, z up, origin midship on the calm
+//! waterline; motions about G = (xG, 0, zG); roll starboard down, pitch bow down positive;
+//! xi = x - xG; complex amplitudes e^{+i w t}; heading beta = direction of wave travel from
+//! +x towards +y (180 deg head seas).
+//!
+//! Radiation (zero speed, 2D coefficients of `section` at the oscillation frequency; the
+//! forward-speed terms are applied later by `hydrodynamics::radiation_at_speed`):
+//!   A33 = int a33, A35 = A53 = -int xi a33, A55 = int xi^2 a33,
+//!   A22 = int a22, A24 = int a24G, A44 = int a44G, A26 = int xi a22, A46 = int xi a24G,
+//!   A66 = int xi^2 a22 (B likewise), with the roll of each section moved from the
+//!   waterline centre O to G: a24G = a24 + zG a22, a44G = a44 + 2 zG a24 + zG^2 a22.
+//! Surge radiation is not modelled (zero rows); integrals are trapezoidal over the stations.
+//!
+//! Excitation per unit wave amplitude at ship speed U, incident wave
+//! eta = A cos(w_e t - k(x cos beta + y sin beta)), k = w^2/g, w_e = w - k U cos beta:
+//! - Froude-Krylov: the incident pressure rho g A e^{kz} e^{-ik(x cos b + y sin b)}
+//!   integrated exactly (Gauss nodes) around each Lewis contour: sway, heave, roll about G,
+//!   pitch -int xi f3 and yaw int xi f2; plus the surge force and its pitch lever arm
+//!   int (z - zG) f1 dx from the longitudinal pressure gradient over the section area
+//!   (Gauss's theorem), which makes the long-wave pitch limit exact.
+//! - Diffraction (STF): the 2D Haskind form f_j^D = -i w_e rho int_C phi_j(w_e) dphi_I/dn ds
+//!   with the section radiation potentials at the encounter frequency, and the STF speed
+//!   terms F5^D = -int (xi + U/(i w_e)) f3^D dx, F6^D = int (xi + U/(i w_e)) f2^D dx.
+//!   For w_e < 0 (following seas) phi_j(w_e) = conj phi_j(|w_e|); |w_e| below the lowest
+//!   tabulated encounter frequency uses that frequency's potentials (the w_e factor in f^D
+//!   is kept exact, so the diffraction force still vanishes as w_e -> 0).
+//! Phases refer to the wave elevation at the ship-frame origin.
+//!
+//! Water is treated as deep (the 2D coefficients are deep-water ones).
+
+use crate::dof::{HEAVE, PITCH, ROLL, SURGE, SWAY, YAW};
+use crate::error::{finite, invalid, non_negative, positive, ModelError, Result};
+use crate::hull::Hull;
+use crate::hydrodynamics::HydroDatabase;
+use crate::lewis::LewisForm;
+use crate::section::{SectionSolution, SectionSolver};
+use crate::water::Water;
+use nalgebra::{Matrix6, Vector6};
+use num_complex::Complex64;
+use std::f64::consts::TAU;
+
+/// Frequencies, headings, speed and water of a strip-theory database.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StripOptions {
+    /// Radiation frequencies (rad/s), strictly ascending, > 0.
+    pub omega: Vec<f64>,
+    /// Absolute wave frequencies (rad/s) of the excitation table, strictly ascending, > 0.
+    pub excitation_omega: Vec<f64>,
+    /// Wave headings (rad), strictly ascending in [0, 2 pi).
+    pub headings: Vec<f64>,
+    /// Ship speed (m/s) of the excitation table.
+    pub speed_m_s: f64,
+    pub water: Water,
+}
+
+/// Number of encounter frequencies tabulated for the diffraction potentials at U > 0.
+const ENCOUNTER_GRID: usize = 64;
+/// Lowest tabulated encounter frequency as a fraction of sqrt(g/L).
+const ENCOUNTER_MIN_FRACTION: f64 = 0.05;
+
+fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
+        .collect()
+}
+
+impl StripOptions {
+    /// Default grids scaled with sqrt(g/L) (the numbers are for L = 50 m): radiation
+    /// 0.2..6 rad/s (80 points; strip-theory A33 diverges like log w below w sqrt(L/g) ~ 1),
+    /// excitation 0.15..3 rad/s (100 points), headings every 15 deg, deep sea water.
+    pub fn default_for(hull: &Hull, speed_m_s: f64) -> Self {
+        let water = Water::default();
+        let length = if hull.length_m > 0.0 && hull.length_m.is_finite() {
+            hull.length_m
+        } else {
+            50.0
+        };
+        let scale = (water.gravity_m_s2 / length).sqrt() / (9.81f64 / 50.0).sqrt();
+        Self {
+            omega: linspace(0.2 * scale, 6.0 * scale, 80),
+            excitation_omega: linspace(0.15 * scale, 3.0 * scale, 100),
+            headings: (0..24).map(|i| (15.0 * i as f64).to_radians()).collect(),
+            speed_m_s,
+            water,
+        }
+    }
+
+    fn validate(&self) -> Result<()> {
+        let grid = |name: &str, v: &[f64], min_len: usize| -> Result<()> {
+            if v.len() < min_len {
+                return Err(ModelError::InvalidInput {
+                    name: name.into(),
+                    reason: format!("needs at least {min_len} values"),
+                });
+            }
+            for &w in v {
+                positive(name, w)?;
+            }
+            if v.windows(2).any(|p| !(p[1] > p[0])) {
+                return Err(ModelError::InvalidInput {
+                    name: name.into(),
+                    reason: "must be strictly ascending".into(),
+                });
+            }
+            Ok(())
+        };
+        grid("strip.omega", &self.omega, 2)?;
+        grid("strip.excitation_omega", &self.excitation_omega, 1)?;
+        if self.headings.is_empty() {
+            return Err(ModelError::InvalidInput {
+                name: "strip.headings".into(),
+                reason: "needs at least one heading".into(),
+            });
+        }
+        for &h in &self.headings {
+            finite("strip.headings", h)?;
+            if !(0.0..TAU).contains(&h) {
+                return Err(invalid("strip.headings", h, "must lie in [0, 2 pi)"));
+            }
+        }
+        if self.headings.windows(2).any(|p| !(p[1] > p[0])) {
+            return Err(ModelError::InvalidInput {
+                name: "strip.headings".into(),
+                reason: "must be strictly ascending".into(),
+            });
+        }
+        non_negative("ship.speed", self.speed_m_s)?;
+        positive("water.density", self.water.density_kg_m3)?;
+        positive("water.gravity", self.water.gravity_m_s2)?;
+        Ok(())
+    }
+}
+
+/// One carrying strip: a section with its integration weight.
+struct Strip {
+    x_m: f64,
+    /// xi = x - xG.
+    xi_m: f64,
+    weight_m: f64,
+    form: LewisForm,
+    solver: SectionSolver,
+}
+
+fn validate_hull(hull: &Hull) -> Result<()> {
+    positive("hull.length", hull.length_m)?;
+    if hull.sections.len() < 2 {
+        return Err(ModelError::InvalidInput {
+            name: "hull.sections".into(),
+            reason: "needs at least two sections".into(),
+        });
+    }
+    for s in &hull.sections {
+        finite("section.x", s.x_m)?;
+        non_negative("section.beam", s.beam_m)?;
+        non_negative("section.draft", s.draft_m)?;
+    }
+    if hull.sections.windows(2).any(|p| !(p[1].x_m > p[0].x_m)) {
+        return Err(ModelError::InvalidInput {
+            name: "hull.sections".into(),
+            reason: "stations must be strictly ascending from stern to bow".into(),
+        });
+    }
+    positive("hull.mass", hull.mass.mass_kg)?;
+    finite("hull.xg", hull.mass.xg_m)?;
+    finite("hull.zg", hull.mass.zg_m)?;
+    Ok(())
+}
+
+/// Carrying strips with trapezoidal weights; sections of zero beam or draft carry nothing.
+fn strips(hull: &Hull, water: &Water) -> Result<Vec<Strip>> {
+    let s = &hull.sections;
+    let n = s.len();
+    let mut out = Vec::new();
+    for (i, sec) in s.iter().enumerate() {
+        let left = if i > 0 { sec.x_m - s[i - 1].x_m } else { 0.0 };
+        let right = if i + 1 < n {
+            s[i + 1].x_m - sec.x_m
+        } else {
+            0.0
+        };
+        if !(sec.beam_m > 0.0 && sec.draft_m > 0.0) {
+            continue;
+        }
+        let form = sec.lewis()?;
+        out.push(Strip {
+            x_m: sec.x_m,
+            xi_m: sec.x_m - hull.mass.xg_m,
+            weight_m: 0.5 * (left + right),
+            form,
+            solver: SectionSolver::new(&form, water)?,
+        });
+    }
+    if out.is_empty() {
+        return Err(ModelError::InvalidInput {
+            name: "hull.sections".into(),
+            reason: "no section has both beam and draft > 0".into(),
+        });
+    }
+    Ok(out)
+}
+
+/// Hydrostatic restoring matrix about G from the sections (trapezoidal in x):
+/// C33 = rho g AWL, C35 = C53 = -rho g int b xi, C55 = rho g int b xi^2 + rho g V (zB - zG),
+/// C44 = rho g (IT + V (zB - zG)), IT = int b^3/12.
+fn hydrostatic_matrix(strips: &[Strip], water: &Water, zg: f64) -> Matrix6<f64> {
+    let rg = water.density_kg_m3 * water.gravity_m_s2;
+    let (mut awl, mut m1, mut m2, mut it, mut vol, mut vz) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    for s in strips {
+        let (w, b, xi) = (s.weight_m, s.form.beam_m, s.xi_m);
+        let area = s.form.area_m2();
+        awl += w * b;
+        m1 += w * b * xi;
+        m2 += w * b * xi * xi;
+        it += w * b.powi(3) / 12.0;
+        vol += w * area;
+        vz -= w * area * s.form.centroid_depth_m();
+    }
+    let zb = if vol > 0.0 { vz / vol } else { 0.0 };
+    let mut c = Matrix6::zeros();
+    c[(HEAVE, HEAVE)] = rg * awl;
+    c[(HEAVE, PITCH)] = -rg * m1;
+    c[(PITCH, HEAVE)] = -rg * m1;
+    c[(PITCH, PITCH)] = rg * m2 + rg * vol * (zb - zg);
+    c[(ROLL, ROLL)] = rg * (it + vol * (zb - zg));
+    c
+}
+
+/// Sectional (a or b) values about the waterline centre O.
+#[derive(Clone, Copy)]
+struct Sectional {
+    s22: f64,
+    s24: f64,
+    s44: f64,
+    s33: f64,
+}
+
+/// Strip integrals of sectional values into a 6x6 matrix about G (module doc).
+fn assemble(strips: &[Strip], values: &[Sectional], zg: f64) -> Matrix6<f64> {
+    let mut m = Matrix6::zeros();
+    for (s, v) in strips.iter().zip(values) {
+        let (w, xi) = (s.weight_m, s.xi_m);
+        let s24g = v.s24 + zg * v.s22;
+        let s44g = v.s44 + 2.0 * zg * v.s24 + zg * zg * v.s22;
+        m[(SWAY, SWAY)] += w * v.s22;
+        m[(SWAY, ROLL)] += w * s24g;
+        m[(ROLL, ROLL)] += w * s44g;
+        m[(SWAY, YAW)] += w * xi * v.s22;
+        m[(ROLL, YAW)] += w * xi * s24g;
+        m[(YAW, YAW)] += w * xi * xi * v.s22;
+        m[(HEAVE, HEAVE)] += w * v.s33;
+        m[(HEAVE, PITCH)] -= w * xi * v.s33;
+        m[(PITCH, PITCH)] += w * xi * xi * v.s33;
+    }
+    for (i, j) in [(SWAY, ROLL), (SWAY, YAW), (ROLL, YAW), (HEAVE, PITCH)] {
+        m[(j, i)] = m[(i, j)];
+    }
+    m
+}
+
+fn added_mass_values(sol: &SectionSolution) -> Sectional {
+    let c = sol.coefficients;
+    Sectional {
+        s22: c.a22,
+        s24: c.a24,
+        s44: c.a44,
+        s33: c.a33,
+    }
+}
+
+fn damping_values(sol: &SectionSolution) -> Sectional {
+    let c = sol.coefficients;
+    Sectional {
+        s22: c.b22,
+        s24: c.b24,
+        s44: c.b44,
+        s33: c.b33,
+    }
+}
+
+/// Section potentials tabulated on encounter frequencies, `[frequency][strip]`.
+struct EncounterTable {
+    omega: Vec<f64>,
+    log_omega: Vec<f64>,
+    solutions: Vec<Vec<SectionSolution>>,
+}
+
+impl EncounterTable {
+    fn new(strips: &[Strip], omega: Vec<f64>) -> Result<Self> {
+        let solutions = omega
+            .iter()
+            .map(|&w| strips.iter().map(|s| s.solver.solve(w)).collect())
+            .collect::<Result<Vec<Vec<_>>>>()?;
+        Ok(Self {
+            log_omega: omega.iter().map(|w| w.ln()).collect(),
+            omega,
+            solutions,
+        })
+    }
+
+    /// Potentials (sway, heave, roll) of strip `j` at signed encounter frequency `we`,
+    /// linear in ln|w_e| between tabulated frequencies, clamped at the table's ends.
+    fn potentials(&self, j: usize, we: f64, out: &mut [Vec<Complex64>; 3]) {
+        let n = self.omega.len();
+        let x = we.abs().max(self.omega[0]).ln();
+        let (i, t) = if n == 1 || x <= self.log_omega[0] {
+            (0, 0.0)
+        } else if x >= self.log_omega[n - 1] {
+            (n - 2, 1.0)
+        } else {
+            let i = self.log_omega.partition_point(|&v| v <= x) - 1;
+            (
+                i,
+                (x - self.log_omega[i]) / (self.log_omega[i + 1] - self.log_omega[i]),
+            )
+        };
+        let a = &self.solutions[i][j];
+        let b = if n == 1 { a } else { &self.solutions[i + 1][j] };
+        let fa = [&a.sway, &a.heave, &a.roll];
+        let fb = [&b.sway, &b.heave, &b.roll];
+        for m in 0..3 {
+            for (k, o) in out[m].iter_mut().enumerate() {
+                let v = fa[m][k] * (1.0 - t) + fb[m][k] * t;
+                *o = if we < 0.0 { v.conj() } else { v };
+            }
+        }
+    }
+}
+
+/// Encounter frequencies to tabulate: the excitation grid itself at zero speed, else a
+/// logarithmic grid over the needed |w_e| range.
+fn encounter_grid(options: &StripOptions, length_m: f64) -> Vec<f64> {
+    let u = options.speed_m_s;
+    if u == 0.0 {
+        return options.excitation_omega.clone();
+    }
+    let g = options.water.gravity_m_s2;
+    let floor = ENCOUNTER_MIN_FRACTION * (g / length_m).sqrt();
+    let mut hi = floor;
+    let mut lo = f64::INFINITY;
+    for &w in &options.excitation_omega {
+        for &b in &options.headings {
+            let we = (w - w * w / g * u * b.cos()).abs();
+            hi = hi.max(we);
+            lo = lo.min(we);
+        }
+    }
+    let lo = lo.max(floor).min(hi / 2.0);
+    let (llo, lhi) = (lo.ln(), hi.ln());
+    (0..ENCOUNTER_GRID)
+        .map(|i| (llo + (lhi - llo) * i as f64 / (ENCOUNTER_GRID - 1) as f64).exp())
+        .collect()
+}
+
+/// Excitation (per unit wave amplitude, about G) of one wave component.
+fn excitation_of_wave(
+    strips: &[Strip],
+    table: &EncounterTable,
+    omega: f64,
+    heading: f64,
+    options: &StripOptions,
+    zg: f64,
+    buffer: &mut [Vec<Complex64>; 3],
+) -> Vector6<Complex64> {
+    let rho = options.water.density_kg_m3;
+    let g = options.water.gravity_m_s2;
+    let u = options.speed_m_s;
+    let k = omega * omega / g;
+    let (sb, cb) = heading.sin_cos();
+    let we = omega - k * u * cb;
+    let i = Complex64::i();
+    let mut x = Vector6::<Complex64>::zeros();
+    for (j, s) in strips.iter().enumerate() {
+        table.potentials(j, we, buffer);
+        let nodes = s.solver.nodes();
+        // Froude-Krylov sums (half contour, doubled by symmetry) and the 2D Haskind
+        // integrals of the diffraction force divided by w_e.
+        let (mut fk3, mut fk2, mut fk4) = (0.0, 0.0, 0.0);
+        let (mut area_p, mut area_zp) = (0.0, 0.0);
+        let (mut d3, mut d2, mut d4) = (
+            Complex64::new(0.0, 0.0),
+            Complex64::new(0.0, 0.0),
+            Complex64::new(0.0, 0.0),
+        );
+        let ks = k * sb;
+        for (n, nd) in nodes.iter().enumerate() {
+            let e = (k * nd.z_m).exp();
+            let (sa, ca) = (ks * nd.y_m).sin_cos();
+            let ny = nd.dz_m;
+            let nz = -nd.dy_m;
+            let n4 = -(nd.y_m * nd.dy_m + nd.z_m * nd.dz_m);
+            fk3 += e * ca * nz;
+            fk2 += e * sa * ny;
+            fk4 += e * sa * n4;
+            // int_0^y cos(ks y') dy' for the area integrals (Green's theorem, dz).
+            let sy = if (ks * nd.y_m).abs() < 1e-6 {
+                nd.y_m
+            } else {
+                sa / ks
+            };
+            area_p += e * sy * nd.dz_m;
+            area_zp += (nd.z_m - zg) * e * sy * nd.dz_m;
+            let sym = e * (ca * nz - sb * sa * ny);
+            let anti = e * (sa * nz + sb * ca * ny);
+            d3 += buffer[1][n] * sym;
+            d2 += buffer[0][n] * anti;
+            d4 += buffer[2][n] * anti;
+        }
+        // f = -int p n ds, p = rho g e^{kz} e^{-ik y sin b}; the odd part gives 2i sin.
+        let f3 = Complex64::new(-2.0 * rho * g * fk3, 0.0);
+        let f2 = i * (2.0 * rho * g * fk2);
+        let f4 = i * (2.0 * rho * g * fk4);
+        // Surge FK: f1 = i k cos b int_A p dA; pitch lever int_A (z - zG) p dA.
+        let f1 = i * (k * cb * 2.0 * rho * g * area_p);
+        let m5_long = i * (k * cb * 2.0 * rho * g * area_zp);
+        // Diffraction / w_e: g3 = 2 rho w int phi3 ..., g2,4 = -2 i rho w int phi ...
+        let g3 = d3 * (2.0 * rho * omega);
+        let g2 = d2 * (-2.0 * i * rho * omega);
+        let g4 = d4 * (-2.0 * i * rho * omega);
+        let total3 = f3 + g3 * we;
+        let total2 = f2 + g2 * we;
+        let total4 = f4 + zg * f2 + (g4 + g2 * zg) * we;
+        let phase = Complex64::from_polar(s.weight_m, -k * s.x_m * cb);
+        let xi = s.xi_m;
+        x[SURGE] += f1 * phase;
+        x[SWAY] += total2 * phase;
+        x[HEAVE] += total3 * phase;
+        x[ROLL] += total4 * phase;
+        // -(U/(i w_e)) f3^D = i U g3 ; (U/(i w_e)) f2^D = -i U g2.
+        x[PITCH] += (-total3 * xi + i * u * g3 + m5_long) * phase;
+        x[YAW] += (total2 * xi - i * u * g2) * phase;
+    }
+    x
+}
+
+/// The strip-theory hydrodynamic database of `hull` (module doc for the method).
+pub fn hydro_database(hull: &Hull, options: &StripOptions) -> Result<HydroDatabase> {
+    validate_hull(hull)?;
+    options.validate()?;
+    let water = options.water;
+    let zg = hull.mass.zg_m;
+    let strips = strips(hull, &water)?;
+    let mut added_mass = Vec::with_capacity(options.omega.len());
+    let mut damping = Vec::with_capacity(options.omega.len());
+    for &w in &options.omega {
+        let sols = strips
+            .iter()
+            .map(|s| s.solver.solve(w))
+            .collect::<Result<Vec<_>>>()?;
+        let a: Vec<Sectional> = sols.iter().map(added_mass_values).collect();
+        let b: Vec<Sectional> = sols.iter().map(damping_values).collect();
+        added_mass.push(assemble(&strips, &a, zg));
+        damping.push(assemble(&strips, &b, zg));
+    }
+    let a_inf: Vec<Sectional> = strips
+        .iter()
+        .map(|s| added_mass_values(s.solver.infinite()))
+        .collect();
+    let added_mass_infinite = assemble(&strips, &a_inf, zg);
+    let table = EncounterTable::new(&strips, encounter_grid(options, hull.length_m))?;
+    let n_nodes = strips[0].solver.nodes().len();
+    let mut buffer = [
+        vec![Complex64::new(0.0, 0.0); n_nodes],
+        vec![Complex64::new(0.0, 0.0); n_nodes],
+        vec![Complex64::new(0.0, 0.0); n_nodes],
+    ];
+    let excitation = options
+        .headings
+        .iter()
+        .map(|&beta| {
+            options
+                .excitation_omega
+                .iter()
+                .map(|&w| excitation_of_wave(&strips, &table, w, beta, options, zg, &mut buffer))
+                .collect()
+        })
+        .collect();
+    let db = HydroDatabase {
+        source: format!(
+            "strip theory ({}, Ursell-Tasai Lewis sections, STF, deep water)",
+            hull.name
+        ),
+        omega: options.omega.clone(),
+        added_mass,
+        damping,
+        added_mass_infinite,
+        hydrostatics: hydrostatic_matrix(&strips, &water, zg),
+        headings: options.headings.clone(),
+        excitation_omega: options.excitation_omega.clone(),
+        excitation,
+        excitation_speed: options.speed_m_s,
+    };
+    db.validate()?;
+    Ok(db)
+}
+
+/// Deep-water wavenumber helper kept for callers that build excitation grids (k = w^2/g).
+pub fn deep_water_wavenumber(omega: f64, water: &Water) -> f64 {
+    omega * omega / water.gravity_m_s2
+}
