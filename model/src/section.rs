@@ -188,10 +188,11 @@ pub fn exp_ei(q: Complex64) -> Complex64 {
         let mut t = Complex64::new(1.0, 0.0);
         let mut sum = Complex64::new(0.0, 0.0);
         for n in 1..400 {
-            t *= q / n as f64;
-            let add = t / n as f64;
+            let nf = n as f64;
+            t *= q * (1.0 / nf);
+            let add = t * (1.0 / nf);
             sum += add;
-            if n as f64 > r && add.norm() < 1e-17 * sum.norm().max(1.0) {
+            if nf > r && add.norm_sqr() < 1e-34 * sum.norm_sqr().max(1.0) {
                 break;
             }
         }
@@ -345,9 +346,9 @@ fn multipole_count(kms: f64, a1: f64) -> usize {
     (16.0 + 0.7 * kms + extreme).round().clamp(16.0, 44.0) as usize
 }
 
-/// Wave singularity (phi, psi) at the nodes for wavenumber K (physical-complex outgoing
-/// combination, see the module doc).
-fn wave_singularity(nodes: &[ContourNode], k: f64, sym: Symmetry) -> Vec<Pair> {
+/// Wave singularities (phi, psi) at the nodes for wavenumber K, (source, dipole), as the
+/// physical-complex outgoing combinations of the module doc; G(q) is shared.
+fn wave_singularities(nodes: &[ContourNode], k: f64) -> (Vec<Pair>, Vec<Pair>) {
     nodes
         .iter()
         .map(|nd| {
@@ -355,16 +356,16 @@ fn wave_singularity(nodes: &[ContourNode], k: f64, sym: Symmetry) -> Vec<Pair> {
             let q = Complex64::i() * k * s;
             let g = exp_ei(q);
             let standing = (-q).exp();
-            match sym {
-                Symmetry::Symmetric => Pair::combine(-g, Complex64::new(0.0, -PI), standing),
-                Symmetry::Antisymmetric => Pair::combine(
+            (
+                Pair::combine(-g, Complex64::new(0.0, -PI), standing),
+                Pair::combine(
                     -Complex64::i() * k * g + 1.0 / s,
                     Complex64::new(0.0, -k * PI),
                     Complex64::i() * standing,
                 ),
-            }
+            )
         })
-        .collect()
+        .unzip()
 }
 
 /// Solved potentials of one symmetry class at finite frequency: for each right-hand side,
@@ -374,6 +375,7 @@ fn solve_class(
     nodes: &[ContourNode],
     k: f64,
     sym: Symmetry,
+    wave: &[Pair],
     body_psi: &[Vec<f64>],
 ) -> Result<Vec<(Vec<Complex64>, Complex64)>> {
     let km = k * form.scale_m;
@@ -399,7 +401,6 @@ fn solve_class(
             1.0
         }
     });
-    let wave = wave_singularity(nodes, k, sym);
     let w_psi: Vec<Complex64> = wave.iter().map(|p| p.psi).collect();
     let sols = least_squares(m, Some(&w_psi), body_psi)?;
     Ok(sols
@@ -465,24 +466,26 @@ fn solve_direct(
     let rho = water.density_kg_m3;
     let g = water.gravity_m_s2;
     let k = omega * omega / g;
-    let (psi_heave, psi_sway, psi_roll) = body_stream_functions(&nodes);
-    let heave = solve_class(form, &nodes, k, Symmetry::Symmetric, &[psi_heave])?;
+    let (psi_heave, psi_sway, psi_roll) = body_stream_functions(nodes);
+    let (source, dipole) = wave_singularities(nodes, k);
+    let heave = solve_class(form, nodes, k, Symmetry::Symmetric, &source, &[psi_heave])?;
     let anti = solve_class(
         form,
-        &nodes,
+        nodes,
         k,
         Symmetry::Antisymmetric,
+        &dipole,
         &[psi_sway, psi_roll],
     )?;
     let (phi3, a3) = heave[0].clone();
     let (phi2, a2) = anti[0].clone();
     let (phi4, a4) = anti[1].clone();
     // a - i b / w = -rho int Phi n ds.
-    let f33 = pressure_integral(rho, &nodes, &phi3, 1);
-    let f22 = pressure_integral(rho, &nodes, &phi2, 0);
-    let f24 = pressure_integral(rho, &nodes, &phi4, 0);
-    let f42 = pressure_integral(rho, &nodes, &phi2, 2);
-    let f44 = pressure_integral(rho, &nodes, &phi4, 2);
+    let f33 = pressure_integral(rho, nodes, &phi3, 1);
+    let f22 = pressure_integral(rho, nodes, &phi2, 0);
+    let f24 = pressure_integral(rho, nodes, &phi4, 0);
+    let f42 = pressure_integral(rho, nodes, &phi2, 2);
+    let f44 = pressure_integral(rho, nodes, &phi4, 2);
     // Far-field wave amplitude per unit displacement (y > 0 side).
     let h3 = Complex64::new(0.0, -PI * k) * a3;
     let h2 = k * k * PI * a2;
@@ -624,6 +627,10 @@ impl SectionSolver {
 /// Potentials (at `contour_nodes(form)`) and coefficients of `form` at `omega` (rad/s).
 pub fn section_solution(form: &LewisForm, omega: f64, water: &Water) -> Result<SectionSolution> {
     check_inputs(form, omega, water)?;
+    let kms = omega * omega / water.gravity_m_s2 * form.scale_m;
+    if kms <= KMS_MAX {
+        return solve_direct(form, &contour_nodes(form), omega, water);
+    }
     SectionSolver::new(form, water)?.solve(omega)
 }
 
@@ -639,9 +646,9 @@ pub fn section_coefficients(
 /// Infinite-frequency solution (phi = 0 on the free surface); damping and wave ratios 0.
 fn solve_infinite(nodes: &[ContourNode], water: &Water) -> SectionSolution {
     let rho = water.density_kg_m3;
-    let (psi_heave, psi_sway, psi_roll) = body_stream_functions(&nodes);
-    let n_terms = 16;
-    let powers = power_table(&nodes, 2 * n_terms + 2);
+    let (psi_heave, psi_sway, psi_roll) = body_stream_functions(nodes);
+    let n_terms = 40;
+    let powers = power_table(nodes, 2 * n_terms + 2);
     // Basis F = i sigma^-m: phi = Re F = -Im sigma^-m, psi = Im F = Re sigma^-m.
     let solve = |ms: Vec<usize>, constant: bool, rhs: &[Vec<f64>]| -> Vec<Vec<Complex64>> {
         let ncol = ms.len() + usize::from(constant);
@@ -680,7 +687,7 @@ fn solve_infinite(nodes: &[ContourNode], water: &Water) -> SectionSolution {
         &[psi_sway, psi_roll],
     );
     let (phi3, phi2, phi4) = (heave[0].clone(), anti[0].clone(), anti[1].clone());
-    let f = |phi: &[Complex64], i: usize| pressure_integral(rho, &nodes, phi, i).re;
+    let f = |phi: &[Complex64], i: usize| pressure_integral(rho, nodes, phi, i).re;
     let coefficients = SectionCoefficients {
         a22: f(&phi2, 0),
         a24: 0.5 * (f(&phi4, 0) + f(&phi2, 2)),

@@ -27,6 +27,7 @@
 //!   For w_e < 0 (following seas) phi_j(w_e) = conj phi_j(|w_e|); |w_e| below the lowest
 //!   tabulated encounter frequency uses that frequency's potentials (the w_e factor in f^D
 //!   is kept exact, so the diffraction force still vanishes as w_e -> 0).
+//!
 //! Phases refer to the wave elevation at the ship-frame origin.
 //!
 //! Water is treated as deep (the 2D coefficients are deep-water ones).

@@ -183,3 +183,184 @@ fn beam_sea_section_force_obeys_the_2d_haskind_relation() {
         assert!((x2 / e2 - 1.0).abs() < 2e-3, "sway w = {w}: {x2} vs {e2}");
     }
 }
+
+#[test]
+fn long_waves_make_the_ship_follow_the_surface() {
+    // Zero speed, w -> 0: heave RAO -> 1, pitch RAO / (k A) -> 1 in head seas (bow down
+    // positive: the ship follows the wave slope), roll RAO / (k A sin beta) -> 1 in beam
+    // seas with C44 = rho g (IT + V (zB - zG)).
+    let hull = seed_like_ship(31);
+    let w = 0.08;
+    let k = w * w / G;
+    let db = hydro_database(&hull, &options(vec![w, 0.1], &[90.0, 180.0], 0.0)).unwrap();
+    let x_beam = rao(&db, &hull, w, 0.5 * PI);
+    let x_head = rao(&db, &hull, w, PI);
+    println!(
+        "heave head {:.5}, pitch/k {:.5}, roll/k {:.5}, heave beam {:.5}",
+        x_head[HEAVE],
+        x_head[PITCH] / k,
+        x_beam[ROLL] / k,
+        x_beam[HEAVE]
+    );
+    // Elevation at station x: A e^{-ikx cos b}; heave at G follows the elevation at xG.
+    let eta_g = Complex64::from_polar(1.0, k * hull.mass.xg_m);
+    assert!((x_head[HEAVE] / eta_g - 1.0).norm() < 0.01);
+    // Pitch: vertical motion x3 - xi x5 = eta(x) gives x5 = d eta/dx ... = i k cos(b) A
+    // with cos b = -1: x5 = -i k.
+    assert!((x_head[PITCH] / Complex64::new(0.0, -k) - 1.0).norm() < 0.01);
+    // Roll: port-up slope d eta/dy = -i k sin(b) A.
+    assert!((x_beam[ROLL] / Complex64::new(0.0, -k) - 1.0).norm() < 0.02);
+    assert!((x_beam[HEAVE] - 1.0).norm() < 0.01);
+}
+
+#[test]
+fn mirrored_headings_mirror_the_excitation() {
+    // Port-starboard symmetric hull: beta and -beta give the same surge/heave/pitch and
+    // opposite sway/roll/yaw, at zero and forward speed.
+    let hull = seed_like_ship(21);
+    for &u in &[0.0, 5.45] {
+        let db = hydro_database(
+            &hull,
+            &options(vec![0.4, 0.8, 1.6], &[30.0, 150.0, 210.0, 330.0], u),
+        )
+        .unwrap();
+        for (a, b) in [(0, 3), (1, 2)] {
+            for iw in 0..3 {
+                let (p, m) = (db.excitation[a][iw], db.excitation[b][iw]);
+                let scale = p.iter().map(|c| c.norm()).fold(0.0, f64::max);
+                for d in [SURGE, HEAVE, PITCH] {
+                    assert!((p[d] - m[d]).norm() < 1e-9 * scale, "dof {d}");
+                }
+                for d in [SWAY, ROLL, YAW] {
+                    assert!((p[d] + m[d]).norm() < 1e-9 * scale, "dof {d}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn zero_speed_matrices_are_symmetric_and_damping_positive() {
+    let hull = seed_like_ship(31);
+    let mut opts = StripOptions::default_for(&hull, 0.0);
+    // A coarser grid over the same range keeps the debug test fast.
+    opts.omega = opts.omega.iter().step_by(4).copied().collect();
+    opts.excitation_omega = vec![0.5, 1.0];
+    let db = hydro_database(&hull, &opts).unwrap();
+    for (a, b) in db.added_mass.iter().zip(&db.damping) {
+        for m in [a, b] {
+            assert!((m - m.transpose()).abs().max() <= 1e-9 * m.abs().max());
+        }
+        for d in [SWAY, HEAVE, ROLL, PITCH, YAW] {
+            assert!(b[(d, d)] >= 0.0, "B{d}{d} = {}", b[(d, d)]);
+        }
+        assert!(a[(HEAVE, HEAVE)] > 0.0 && a[(PITCH, PITCH)] > 0.0);
+    }
+    assert!(db.added_mass_infinite[(HEAVE, HEAVE)] > 0.0);
+    // Infinite-frequency heave is the exact Lewis value integrated over the sections.
+    let a33_inf: f64 = {
+        let s = &hull.sections;
+        (0..s.len())
+            .map(|i| {
+                let left = if i > 0 { s[i].x_m - s[i - 1].x_m } else { 0.0 };
+                let right = if i + 1 < s.len() {
+                    s[i + 1].x_m - s[i].x_m
+                } else {
+                    0.0
+                };
+                if s[i].beam_m > 0.0 {
+                    0.5 * (left + right) * s[i].lewis().unwrap().heave_added_mass_infinite(RHO)
+                } else {
+                    0.0
+                }
+            })
+            .sum()
+    };
+    assert!((db.added_mass_infinite[(HEAVE, HEAVE)] / a33_inf - 1.0).abs() < 1e-9);
+}
+
+/// Haskind / energy: B33 = w^3 / (4 pi rho g^3) int_0^{2 pi} |X3|^2 d beta.
+fn haskind_ratio(hull: &Hull, w: f64) -> f64 {
+    let headings: Vec<f64> = (0..72).map(|i| 5.0 * i as f64).collect();
+    let db = hydro_database(hull, &options(vec![w, w * 1.01], &headings, 0.0)).unwrap();
+    let integral: f64 = db
+        .excitation
+        .iter()
+        .map(|row| row[0][HEAVE].norm_sqr())
+        .sum::<f64>()
+        * (5.0f64).to_radians();
+    let b33_haskind = w.powi(3) / (4.0 * PI * RHO * G.powi(3)) * integral;
+    b33_haskind / db.damping[0][(HEAVE, HEAVE)]
+}
+
+#[test]
+fn heave_damping_follows_from_the_excitation_within_strip_theory_accuracy() {
+    let hull = seed_like_ship(31);
+    for &w in &[0.8, 1.2, 1.6, 2.0] {
+        let ratio = haskind_ratio(&hull, w);
+        println!("w {w}: Haskind B33 / strip B33 = {ratio:.4}");
+        assert!(ratio > 0.5 && ratio < 1.5, "w = {w}: {ratio}");
+    }
+}
+
+#[test]
+fn forward_speed_table_reduces_to_the_zero_speed_one() {
+    // At a vanishing speed the encounter-frequency table (log grid, interpolated) must
+    // reproduce the exact zero-speed excitation: measures the interpolation error.
+    let hull = seed_like_ship(21);
+    let ws = vec![0.3, 0.6, 0.9, 1.2, 1.8, 2.5];
+    let hs = [0.0, 60.0, 90.0, 135.0, 180.0];
+    let exact = hydro_database(&hull, &options(ws.clone(), &hs, 0.0)).unwrap();
+    let interp = hydro_database(&hull, &options(ws.clone(), &hs, 1e-9)).unwrap();
+    let mut worst = 0.0f64;
+    for (re, ri) in exact.excitation.iter().zip(&interp.excitation) {
+        for (xe, xi) in re.iter().zip(ri) {
+            for d in [SWAY, HEAVE, ROLL, PITCH, YAW] {
+                let scale = xe[d]
+                    .norm()
+                    .max(1e-3 * xe.iter().map(|c| c.norm()).fold(0.0, f64::max));
+                worst = worst.max((xe[d] - xi[d]).norm() / scale);
+            }
+        }
+    }
+    println!("largest relative interpolation error {worst:.2e}");
+    assert!(worst < 2e-3, "{worst}");
+}
+
+#[test]
+#[cfg_attr(debug_assertions, ignore = "timing: run with --release")]
+fn default_database_builds_fast_in_release() {
+    let hull = seed_like_ship(31);
+    for &u in &[0.0, 5.45] {
+        let opts = StripOptions::default_for(&hull, u);
+        let t0 = std::time::Instant::now();
+        let db = hydro_database(&hull, &opts).unwrap();
+        let dt = t0.elapsed();
+        println!(
+            "U = {u}: {} radiation x {} excitation x {} headings, 31 stations: {dt:?}",
+            db.omega.len(),
+            db.excitation_omega.len(),
+            db.headings.len()
+        );
+        assert!(dt.as_secs_f64() < 1.0, "{dt:?}");
+        for &w in &[0.5, 1.0, 1.5, 2.0, 3.0] {
+            let (a, b) = db.radiation_at(w);
+            println!(
+                "  w {w}: A33 {:.4e} B33 {:.4e} A55 {:.4e} B55 {:.4e} A44 {:.4e} B44 {:.4e}",
+                a[(HEAVE, HEAVE)],
+                b[(HEAVE, HEAVE)],
+                a[(PITCH, PITCH)],
+                b[(PITCH, PITCH)],
+                a[(ROLL, ROLL)],
+                b[(ROLL, ROLL)]
+            );
+        }
+        println!(
+            "  C33 {:.4e} C44 {:.4e} C55 {:.4e} C35 {:.4e}",
+            db.hydrostatics[(HEAVE, HEAVE)],
+            db.hydrostatics[(ROLL, ROLL)],
+            db.hydrostatics[(PITCH, PITCH)],
+            db.hydrostatics[(HEAVE, PITCH)]
+        );
+    }
+}
