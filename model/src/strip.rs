@@ -330,8 +330,9 @@ impl EncounterTable {
     }
 }
 
-/// Encounter frequencies to tabulate: the excitation grid itself at zero speed, else a
-/// logarithmic grid over the needed |w_e| range.
+/// Encounter frequencies to tabulate: the excitation grid itself at zero speed; at speed
+/// the needed |w_e| values themselves when there are at most ENCOUNTER_GRID of them, else
+/// a logarithmic grid over their range (|w_e| floored at ENCOUNTER_MIN_FRACTION sqrt(g/L)).
 fn encounter_grid(options: &StripOptions, length_m: f64) -> Vec<f64> {
     let u = options.speed_m_s;
     if u == 0.0 {
@@ -339,17 +340,22 @@ fn encounter_grid(options: &StripOptions, length_m: f64) -> Vec<f64> {
     }
     let g = options.water.gravity_m_s2;
     let floor = ENCOUNTER_MIN_FRACTION * (g / length_m).sqrt();
-    let mut hi = floor;
-    let mut lo = f64::INFINITY;
-    for &w in &options.excitation_omega {
-        for &b in &options.headings {
-            let we = (w - w * w / g * u * b.cos()).abs();
-            hi = hi.max(we);
-            lo = lo.min(we);
-        }
+    let mut needed: Vec<f64> = options
+        .excitation_omega
+        .iter()
+        .flat_map(|&w| {
+            options
+                .headings
+                .iter()
+                .map(move |&b| (w - w * w / g * u * b.cos()).abs().max(floor))
+        })
+        .collect();
+    needed.sort_by(f64::total_cmp);
+    needed.dedup();
+    if needed.len() <= ENCOUNTER_GRID {
+        return needed;
     }
-    let lo = lo.max(floor).min(hi / 2.0);
-    let (llo, lhi) = (lo.ln(), hi.ln());
+    let (llo, lhi) = (needed[0].ln(), needed[needed.len() - 1].ln());
     (0..ENCOUNTER_GRID)
         .map(|i| (llo + (lhi - llo) * i as f64 / (ENCOUNTER_GRID - 1) as f64).exp())
         .collect()

@@ -42,13 +42,16 @@ fn semicircle_prism(r: f64, l: f64, n: usize, zg: f64) -> Hull {
 }
 
 /// Ship-like hull close to the seed ship: L 50, B 6.7, T 2.8, parabolic waterline
-/// b = B (1 - (2x/L)^2), constant draft, sigma = 0.8 (Cb = 0.533, V = 500 m3).
+/// b = B (1 - (2x/L)^2), constant draft, sigma = 0.8 (Cb = 0.533, V = 500 m3), centred on
+/// LCB = xG = -0.266 m.
 fn seed_like_ship(n: usize) -> Hull {
     let (l, b, t) = (50.0, 6.7, 2.8);
     let sections = (0..n)
         .map(|i| {
-            let x = -0.5 * l + l * i as f64 / (n - 1) as f64;
-            let beam = (b * (1.0 - (2.0 * x / l).powi(2))).max(0.0);
+            let xm = -0.5 * l + l * i as f64 / (n - 1) as f64;
+            let beam = (b * (1.0 - (2.0 * xm / l).powi(2))).max(0.0);
+            // Shifted so that LCB = LCF = xG: the hull floats level.
+            let x = xm - 0.266;
             Section {
                 x_m: x,
                 beam_m: if i == 0 || i == n - 1 { 0.0 } else { beam },
@@ -308,21 +311,33 @@ fn forward_speed_table_reduces_to_the_zero_speed_one() {
     // At a vanishing speed the encounter-frequency table (log grid, interpolated) must
     // reproduce the exact zero-speed excitation: measures the interpolation error.
     let hull = seed_like_ship(21);
+    // 6 x 24 waves: more distinct encounter frequencies than tabulated, so the table is
+    // the interpolated logarithmic grid.
     let ws = vec![0.3, 0.6, 0.9, 1.2, 1.8, 2.5];
-    let hs = [0.0, 60.0, 90.0, 135.0, 180.0];
+    let hs: Vec<f64> = (0..24).map(|i| 15.0 * i as f64).collect();
     let exact = hydro_database(&hull, &options(ws.clone(), &hs, 0.0)).unwrap();
-    let interp = hydro_database(&hull, &options(ws.clone(), &hs, 1e-9)).unwrap();
+    let interp = hydro_database(&hull, &options(ws.clone(), &hs, 1e-7)).unwrap();
     let mut worst = 0.0f64;
-    for (re, ri) in exact.excitation.iter().zip(&interp.excitation) {
-        for (xe, xi) in re.iter().zip(ri) {
-            for d in [SWAY, HEAVE, ROLL, PITCH, YAW] {
-                let scale = xe[d]
-                    .norm()
-                    .max(1e-3 * xe.iter().map(|c| c.norm()).fold(0.0, f64::max));
-                worst = worst.max((xe[d] - xi[d]).norm() / scale);
+    let mut at = (0, 0, 0);
+    for d in [SWAY, HEAVE, ROLL, PITCH, YAW] {
+        // Relative to the largest |X_d| of the table (components pass through zero).
+        let scale = exact
+            .excitation
+            .iter()
+            .flatten()
+            .map(|x| x[d].norm())
+            .fold(0.0, f64::max);
+        for (ib, (re, ri)) in exact.excitation.iter().zip(&interp.excitation).enumerate() {
+            for (iw, (xe, xi)) in re.iter().zip(ri).enumerate() {
+                let e = (xe[d] - xi[d]).norm() / scale;
+                if e > worst {
+                    worst = e;
+                    at = (d, ib, iw);
+                }
             }
         }
     }
+    println!("worst at dof/heading/frequency {at:?}");
     println!("largest relative interpolation error {worst:.2e}");
     assert!(worst < 2e-3, "{worst}");
 }
@@ -363,4 +378,98 @@ fn default_database_builds_fast_in_release() {
             db.hydrostatics[(HEAVE, PITCH)]
         );
     }
+}
+
+#[test]
+fn long_waves_at_forward_speed_still_follow_the_surface() {
+    // Head seas at U = 5.45 m/s (10.6 kn): the STF speed terms (radiation at w_e,
+    // diffraction U/(i w_e) terms) are individually several times C55 k A here (A33 grows
+    // like log(1/w)) and must cancel; what is left is the O(k T) relative motion of the
+    // water at the hull depth (error ~ U w A33 T / C55 ~ w log(1/w)), so the error must
+    // shrink as w -> 0 (measured: 1.5 %, 1.0 %, 0.65 % at w = 0.12, 0.06, 0.03 rad/s).
+    use foilhull_model::hydrodynamics::{encounter_frequency, radiation_at_speed};
+    let hull = seed_like_ship(31);
+    let u = 5.45;
+    let mut errors = Vec::new();
+    for &w in &[0.12, 0.06, 0.03] {
+        let k = w * w / G;
+        let we = encounter_frequency(w, k, u, PI);
+        // Radiation tabulated exactly at w_e.
+        let mut opts = options(vec![we, 1.5 * we], &[180.0], u);
+        opts.excitation_omega = vec![w];
+        let db = hydro_database(&hull, &opts).unwrap();
+        let (a0, b0) = db.radiation_at(we);
+        let (a, b) = radiation_at_speed(&a0, &b0, we, u);
+        let z = (mass_matrix(&hull) + a).map(|v| Complex64::new(-we * we * v, 0.0))
+            + b.map(|v| Complex64::new(0.0, we * v))
+            + db.hydrostatics.map(|v| Complex64::new(v, 0.0));
+        let x = z.lu().solve(&db.excitation_at(w, PI)).unwrap();
+        let eta_g = Complex64::from_polar(1.0, k * hull.mass.xg_m);
+        let e3 = (x[HEAVE] / eta_g - 1.0).norm();
+        let e5 = (x[PITCH] / Complex64::new(0.0, -k) - 1.0).norm();
+        println!(
+            "U {u} w {w}: heave {:.4}, pitch/(-ik) {:.4}",
+            x[HEAVE],
+            x[PITCH] / Complex64::new(0.0, -k)
+        );
+        assert!(e3 < 0.01, "w {w}: heave error {e3}");
+        errors.push(e5);
+    }
+    assert!(errors[0] < 0.02, "{errors:?}");
+    assert!(
+        errors[1] < 0.8 * errors[0] && errors[2] < 0.8 * errors[1],
+        "{errors:?}"
+    );
+}
+
+#[test]
+fn beam_sea_sway_follows_the_orbital_motion() {
+    // Long beam waves: the ship drifts with the water particles, sway -> -i A sin(beta).
+    let hull = seed_like_ship(31);
+    let w = 0.08;
+    let db = hydro_database(&hull, &options(vec![w, 0.1], &[90.0], 0.0)).unwrap();
+    let x = rao(&db, &hull, w, 0.5 * PI);
+    println!("sway {:.4}", x[SWAY]);
+    assert!((x[SWAY] / Complex64::new(0.0, -1.0) - 1.0).norm() < 0.02);
+}
+
+#[test]
+fn bad_inputs_are_errors_naming_the_parameter() {
+    let hull = seed_like_ship(11);
+    let good = options(vec![0.5, 1.0], &[0.0, 180.0], 2.0);
+    let mut o = good.clone();
+    o.speed_m_s = f64::NAN;
+    assert!(hydro_database(&hull, &o)
+        .unwrap_err()
+        .to_string()
+        .contains("ship.speed"));
+    let mut o = good.clone();
+    o.omega = vec![1.0, 0.5];
+    assert!(hydro_database(&hull, &o).is_err());
+    let mut o = good.clone();
+    o.headings = vec![7.0];
+    assert!(hydro_database(&hull, &o)
+        .unwrap_err()
+        .to_string()
+        .contains("strip.headings"));
+    let mut h = hull.clone();
+    h.sections.reverse();
+    assert!(hydro_database(&h, &good).is_err());
+    let mut h = hull.clone();
+    h.sections[3].beam_m = f64::NAN;
+    assert!(hydro_database(&h, &good)
+        .unwrap_err()
+        .to_string()
+        .contains("section.beam"));
+    let mut h = hull.clone();
+    for s in &mut h.sections {
+        s.draft_m = 0.0;
+    }
+    assert!(hydro_database(&h, &good).is_err());
+    let mut h = hull;
+    h.mass.mass_kg = -1.0;
+    assert!(hydro_database(&h, &good)
+        .unwrap_err()
+        .to_string()
+        .contains("hull.mass"));
 }
