@@ -33,6 +33,11 @@
 //! Infinite frequency (phi = 0 on the free surface): basis i sigma^-m, m odd (heave) or even
 //! (sway/roll); for heave this reproduces `LewisForm::heave_added_mass_infinite` exactly.
 //!
+//! Accuracy (tests/section_coefficients.rs): pressure-integral damping equals the far-field
+//! energy flux within 0.1 % for K b/2 <= 3 (a few % towards K Ms = 30), Kramers-Kronig
+//! holds within 1e-4, a24 = a42 within 0.15 %; the expansion converges algebraically
+//! because of the body/free-surface corner (16 + 0.7 K Ms multipoles, more for |a1| -> 1).
+//!
 //! Finite depth is NOT modelled: the coefficients are always the deep-water ones (a
 //! `Water` of finite depth is accepted and treated as deep).
 //!

@@ -30,7 +30,9 @@
 //!
 //! Phases refer to the wave elevation at the ship-frame origin.
 //!
-//! Water is treated as deep (the 2D coefficients are deep-water ones).
+//! Water is treated as deep (the 2D coefficients are deep-water ones). End (transom) terms
+//! of STF are not included: sections of zero beam or draft at the ends carry no force,
+//! a finite end section is integrated like any other.
 
 use crate::dof::{HEAVE, PITCH, ROLL, SURGE, SWAY, YAW};
 use crate::error::{finite, invalid, non_negative, positive, ModelError, Result};
@@ -501,9 +503,4 @@ pub fn hydro_database(hull: &Hull, options: &StripOptions) -> Result<HydroDataba
     };
     db.validate()?;
     Ok(db)
-}
-
-/// Deep-water wavenumber helper kept for callers that build excitation grids (k = w^2/g).
-pub fn deep_water_wavenumber(omega: f64, water: &Water) -> f64 {
-    omega * omega / water.gravity_m_s2
 }

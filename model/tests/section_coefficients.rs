@@ -252,3 +252,38 @@ fn no_failure_from_very_narrow_to_very_wide_sections() {
     assert!(section_coefficients(&f, f64::NAN, &w).is_err());
     assert!(section_coefficients(&f, -1.0, &w).is_err());
 }
+
+#[test]
+fn sway_roll_coupling_is_reciprocal() {
+    // Green's theorem: -rho int phi_4 n_2 ds = -rho int phi_2 n_4 ds (a24 = a42, b24 = b42),
+    // from the potentials on the contour nodes (n_2 ds = dz, n_4 ds = -(y dy + z dz)).
+    use foilhull_model::section::contour_nodes;
+    use num_complex::Complex64;
+    let w = water();
+    for &(b, t, s) in &[(6.7, 2.8, 0.8), (6.7, 2.8, 0.6), (3.0, 3.0, 0.95)] {
+        let f = LewisForm::new(b, t, s).unwrap();
+        let nodes = contour_nodes(&f);
+        for &xi in &[0.2, 1.0, 2.5] {
+            let sol = section_solution(&f, omega_for(xi, b / 2.0), &w).unwrap();
+            let f24: Complex64 = nodes.iter().zip(&sol.roll).map(|(n, p)| p * n.dz_m).sum();
+            let f42: Complex64 = nodes
+                .iter()
+                .zip(&sol.sway)
+                .map(|(n, p)| p * (-(n.y_m * n.dy_m + n.z_m * n.dz_m)))
+                .sum();
+            println!(
+                "{b} {t} {s} xi {xi}: reciprocity error {:.1e}",
+                (f24 - f42).norm() / f24.norm()
+            );
+            assert!(
+                (f24 - f42).norm() < 2e-3 * f24.norm(),
+                "{b} {t} {s} xi {xi}: {f24} vs {f42}"
+            );
+            // The reported a24 is -2 rho Re of either.
+            assert!(
+                (sol.coefficients.a24 + 2.0 * w.density_kg_m3 * f24.re).abs()
+                    < 2e-3 * (2.0 * w.density_kg_m3 * f24.norm())
+            );
+        }
+    }
+}
