@@ -287,3 +287,44 @@ fn sway_roll_coupling_is_reciprocal() {
         }
     }
 }
+
+#[test]
+fn semicircle_heave_matches_the_published_ursell_curves() {
+    // Theoretical (Ursell 1949) heave added mass and damping of a semicircle of radius a as
+    // plotted by Vugts (1968, Int. Shipbuilding Progress 15(167), 251-276), digitised in
+    // rodpcastro/rodpcastro.github.io, content/posts/0011_bem_irregular_frequency/files/
+    // references/azz_analytical.csv and bzz_analytical.csv: w* = w sqrt(a/g),
+    // m_z = a33 / (rho pi a^2 / 2), b_z = b33 / (rho pi a^2 / 2) sqrt(a/g). The digitised
+    // points carry about 1-2 % reading error.
+    let w = water();
+    let a = 1.0;
+    let f = LewisForm::new(2.0 * a, a, PI / 4.0).unwrap();
+    let m0 = w.density_kg_m3 * PI * a * a / 2.0;
+    let added = [
+        (0.4134, 1.0788),
+        (0.7056, 0.6460),
+        (1.0103, 0.6072),
+        (1.4055, 0.7235),
+    ];
+    let damping = [
+        (0.2652, 0.4946),
+        (0.5128, 0.6173),
+        (1.0230, 0.3755),
+        (1.4375, 0.1591),
+    ];
+    for &(ws, mz) in &added {
+        let c = section_coefficients(&f, ws * (G / a).sqrt(), &w).unwrap();
+        println!("w* {ws}: m_z {:.4} vs {mz}", c.a33 / m0);
+        assert!(
+            (c.a33 / m0 / mz - 1.0).abs() < 0.03,
+            "w* {ws}: {} vs {mz}",
+            c.a33 / m0
+        );
+    }
+    for &(ws, bz) in &damping {
+        let c = section_coefficients(&f, ws * (G / a).sqrt(), &w).unwrap();
+        let ours = c.b33 / m0 * (a / G).sqrt();
+        println!("w* {ws}: b_z {ours:.4} vs {bz}");
+        assert!((ours / bz - 1.0).abs() < 0.03, "w* {ws}: {ours} vs {bz}");
+    }
+}
