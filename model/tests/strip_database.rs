@@ -282,27 +282,32 @@ fn zero_speed_matrices_are_symmetric_and_damping_positive() {
     assert!((db.added_mass_infinite[(HEAVE, HEAVE)] / a33_inf - 1.0).abs() < 1e-9);
 }
 
-/// Haskind / energy: B33 = w^3 / (4 pi rho g^3) int_0^{2 pi} |X3|^2 d beta.
-fn haskind_ratio(hull: &Hull, w: f64) -> f64 {
+/// Haskind / energy: B_jj = w^3 / (4 pi rho g^3) int_0^{2 pi} |X_j|^2 d beta, j = heave, sway.
+fn haskind_ratios(hull: &Hull, w: f64) -> (f64, f64) {
     let headings: Vec<f64> = (0..72).map(|i| 5.0 * i as f64).collect();
     let db = hydro_database(hull, &options(vec![w, w * 1.01], &headings, 0.0)).unwrap();
-    let integral: f64 = db
-        .excitation
-        .iter()
-        .map(|row| row[0][HEAVE].norm_sqr())
-        .sum::<f64>()
-        * (5.0f64).to_radians();
-    let b33_haskind = w.powi(3) / (4.0 * PI * RHO * G.powi(3)) * integral;
-    b33_haskind / db.damping[0][(HEAVE, HEAVE)]
+    let ratio = |d: usize| {
+        let integral: f64 = db
+            .excitation
+            .iter()
+            .map(|row| row[0][d].norm_sqr())
+            .sum::<f64>()
+            * (5.0f64).to_radians();
+        w.powi(3) / (4.0 * PI * RHO * G.powi(3)) * integral / db.damping[0][(d, d)]
+    };
+    (ratio(HEAVE), ratio(SWAY))
 }
 
 #[test]
 fn heave_damping_follows_from_the_excitation_within_strip_theory_accuracy() {
+    // Strip theory is not exactly Haskind-consistent in 3D (the 2D diffraction ignores the
+    // longitudinal variation of the wave); the measured ratios are reported.
     let hull = seed_like_ship(31);
     for &w in &[0.8, 1.2, 1.6, 2.0] {
-        let ratio = haskind_ratio(&hull, w);
-        println!("w {w}: Haskind B33 / strip B33 = {ratio:.4}");
-        assert!(ratio > 0.5 && ratio < 1.5, "w = {w}: {ratio}");
+        let (heave, sway) = haskind_ratios(&hull, w);
+        println!("w {w}: Haskind / strip: B33 {heave:.4}, B22 {sway:.4}");
+        assert!(heave > 0.9 && heave < 1.1, "w = {w}: {heave}");
+        assert!(sway > 0.5 && sway < 1.5, "w = {w}: {sway}");
     }
 }
 
