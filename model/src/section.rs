@@ -33,6 +33,11 @@
 //! Infinite frequency (phi = 0 on the free surface): basis i sigma^-m, m odd (heave) or even
 //! (sway/roll); for heave this reproduces `LewisForm::heave_added_mass_infinite` exactly.
 //!
+//! Accuracy (tests/section_coefficients.rs): pressure-integral damping equals the far-field
+//! energy flux within 0.1 % for K b/2 <= 3 (a few % towards K Ms = 30), Kramers-Kronig
+//! holds within 1e-4, a24 = a42 within 0.15 %; the expansion converges algebraically
+//! because of the body/free-surface corner (16 + 0.7 K Ms multipoles, more for |a1| -> 1).
+//!
 //! Finite depth is NOT modelled: the coefficients are always the deep-water ones (a
 //! `Water` of finite depth is accepted and treated as deep).
 //!
@@ -188,10 +193,11 @@ pub fn exp_ei(q: Complex64) -> Complex64 {
         let mut t = Complex64::new(1.0, 0.0);
         let mut sum = Complex64::new(0.0, 0.0);
         for n in 1..400 {
-            t *= q / n as f64;
-            let add = t / n as f64;
+            let nf = n as f64;
+            t *= q * (1.0 / nf);
+            let add = t * (1.0 / nf);
             sum += add;
-            if n as f64 > r && add.norm() < 1e-17 * sum.norm().max(1.0) {
+            if nf > r && add.norm_sqr() < 1e-34 * sum.norm_sqr().max(1.0) {
                 break;
             }
         }
@@ -226,12 +232,6 @@ struct Pair {
 }
 
 impl Pair {
-    fn real(f: Complex64) -> Self {
-        Self {
-            phi: Complex64::new(f.re, 0.0),
-            psi: Complex64::new(f.im, 0.0),
-        }
-    }
     /// Physical-complex combination u + c v of two real functions.
     fn combine(u: Complex64, c: Complex64, v: Complex64) -> Self {
         Self {
@@ -241,17 +241,33 @@ impl Pair {
     }
 }
 
-/// Tasai multipole F_n (scaled by 1/(1 + K Ms/(n-1)) to keep the columns O(1)).
-fn multipole(form: &LewisForm, k: f64, n: i32, sigma: Complex64) -> Complex64 {
-    let km = k * form.scale_m;
+/// Powers sigma^-m, m = 0..=max, at every node (row per node).
+fn power_table(nodes: &[ContourNode], max: usize) -> Vec<Vec<Complex64>> {
+    nodes
+        .iter()
+        .map(|nd| {
+            let inv = 1.0 / nd.sigma;
+            let mut row = Vec::with_capacity(max + 1);
+            let mut p = Complex64::new(1.0, 0.0);
+            for _ in 0..=max {
+                row.push(p);
+                p *= inv;
+            }
+            row
+        })
+        .collect()
+}
+
+/// Tasai multipole F_n from the power table (scaled by 1/(1 + K Ms/(n-1)) to keep the
+/// columns O(1)).
+fn multipole(form: &LewisForm, km: f64, n: usize, p: &[Complex64]) -> Complex64 {
     let nf = n as f64;
-    let p = |m: i32| sigma.powi(-m);
-    let f = p(n)
+    let f = p[n]
         + Complex64::i()
             * km
-            * (p(n - 1) / (nf - 1.0)
-                - form.a1 * p(n + 1) / (nf + 1.0)
-                - 3.0 * form.a3 * p(n + 3) / (nf + 3.0));
+            * (p[n - 1] / (nf - 1.0)
+                - form.a1 * p[n + 1] / (nf + 1.0)
+                - 3.0 * form.a3 * p[n + 3] / (nf + 3.0));
     f / (1.0 + km / (nf - 1.0))
 }
 
@@ -264,47 +280,97 @@ enum Symmetry {
     Antisymmetric,
 }
 
-/// Least-squares solution of the collocation system with complex columns.
-fn least_squares(cols: &[Vec<Complex64>], rhs: &[Vec<f64>]) -> Result<Vec<Vec<Complex64>>> {
-    let rows = cols[0].len();
-    let ncol = cols.len();
-    let mut a = DMatrix::<Complex64>::zeros(rows, ncol);
-    let mut scale = vec![1.0; ncol];
-    for (j, col) in cols.iter().enumerate() {
-        let norm = col.iter().map(|c| c.norm_sqr()).sum::<f64>().sqrt();
-        scale[j] = if norm > 0.0 { 1.0 / norm } else { 1.0 };
-        for (i, v) in col.iter().enumerate() {
-            a[(i, j)] = *v * scale[j];
-        }
+fn numerical(reason: &str) -> ModelError {
+    ModelError::Numerical {
+        what: "Lewis section multipole fit".into(),
+        reason: reason.into(),
     }
-    let qr = a.qr();
+}
+
+/// Least squares min |a w + M c - b| with real columns M, one complex column w (or none)
+/// and real right-hand sides b: a from the projection of w and b on the complement of
+/// range(M) (real Householder QR of M), then c = R^-1 Q^T (b - a w).
+/// Returns (a, c) per right-hand side.
+fn least_squares(
+    m: DMatrix<f64>,
+    w: Option<&[Complex64]>,
+    rhs: &[Vec<f64>],
+) -> Result<Vec<(Complex64, Vec<Complex64>)>> {
+    let rows = m.nrows();
+    let qr = m.qr();
     let q = qr.q();
     let r = qr.r();
+    let project_out = |v: &DVector<f64>| -> DVector<f64> { v - &q * (q.transpose() * v) };
+    let solve_c = |v: &DVector<f64>| -> Result<DVector<f64>> {
+        r.solve_upper_triangular(&(q.transpose() * v))
+            .ok_or_else(|| numerical("singular collocation matrix"))
+    };
+    let (wr, wi) = match w {
+        Some(w) => (
+            DVector::from_iterator(rows, w.iter().map(|c| c.re)),
+            DVector::from_iterator(rows, w.iter().map(|c| c.im)),
+        ),
+        None => (DVector::zeros(rows), DVector::zeros(rows)),
+    };
+    let (pwr, pwi) = (project_out(&wr), project_out(&wi));
+    let ww = pwr.norm_squared() + pwi.norm_squared();
     let mut out = Vec::with_capacity(rhs.len());
     for b in rhs {
-        let bv = DVector::<Complex64>::from_iterator(rows, b.iter().map(|&v| v.into()));
-        let qtb = q.adjoint() * bv;
-        let x = r
-            .solve_upper_triangular(&qtb)
-            .ok_or_else(|| ModelError::Numerical {
-                what: "Lewis section multipole fit".into(),
-                reason: "singular collocation matrix".into(),
-            })?;
-        let sol: Vec<Complex64> = x.iter().zip(&scale).map(|(v, s)| v * *s).collect();
-        if sol.iter().any(|c| !c.re.is_finite() || !c.im.is_finite()) {
-            return Err(ModelError::Numerical {
-                what: "Lewis section multipole fit".into(),
-                reason: "non-finite coefficients".into(),
-            });
+        let bv = DVector::from_column_slice(b);
+        let a = if w.is_some() {
+            if !(ww > 0.0) {
+                return Err(numerical("wave singularity lies in the multipole span"));
+            }
+            let pb = project_out(&bv);
+            // <Pw, Pb> / <Pw, Pw> with <u, v> = sum conj(u) v.
+            Complex64::new(pwr.dot(&pb), -pwi.dot(&pb)) / ww
+        } else {
+            Complex64::new(0.0, 0.0)
+        };
+        let cr = solve_c(&(&bv - &wr * a.re + &wi * a.im))?;
+        let ci = solve_c(&(-(&wr * a.im) - &wi * a.re))?;
+        let c: Vec<Complex64> = cr
+            .iter()
+            .zip(ci.iter())
+            .map(|(x, y)| Complex64::new(*x, *y))
+            .collect();
+        if !(a.re.is_finite() && a.im.is_finite())
+            || c.iter().any(|v| !(v.re.is_finite() && v.im.is_finite()))
+        {
+            return Err(numerical("non-finite coefficients"));
         }
-        out.push(sol);
+        out.push((a, c));
     }
     Ok(out)
 }
 
-/// Number of multipoles for a given K Ms.
-fn multipole_count(kms: f64) -> usize {
-    (24.0 + 0.8 * kms).round().clamp(24.0, 40.0) as usize
+/// Number of multipoles for a given K Ms and map coefficient a1 (extreme, plate-like
+/// forms |a1| -> 1 converge slowly).
+fn multipole_count(kms: f64, a1: f64) -> usize {
+    let extreme = 40.0 * (a1.abs() - 0.4).max(0.0);
+    (16.0 + 0.7 * kms + extreme).round().clamp(16.0, 44.0) as usize
+}
+
+/// Wave singularities (phi, psi) at the nodes for wavenumber K, (source, dipole), as the
+/// physical-complex outgoing combinations of the module doc; G(q) is shared.
+fn wave_singularities(nodes: &[ContourNode], k: f64) -> (Vec<Pair>, Vec<Pair>) {
+    nodes
+        .iter()
+        .map(|nd| {
+            let s = Complex64::new(nd.y_m, nd.z_m);
+            let q = Complex64::i() * k * s;
+            let g = exp_ei(q);
+            let standing = (-q).exp();
+            (
+                Pair::combine(-g, Complex64::new(0.0, -PI), standing),
+                Pair::combine(
+                    -Complex64::i() * k * g + 1.0 / s,
+                    Complex64::new(0.0, -k * PI),
+                    Complex64::i() * standing,
+                ),
+            )
+        })
+        .unzip()
 }
 
 /// Solved potentials of one symmetry class at finite frequency: for each right-hand side,
@@ -314,62 +380,48 @@ fn solve_class(
     nodes: &[ContourNode],
     k: f64,
     sym: Symmetry,
+    wave: &[Pair],
     body_psi: &[Vec<f64>],
 ) -> Result<Vec<(Vec<Complex64>, Complex64)>> {
-    let n_multi = multipole_count(k * form.scale_m);
-    let mut basis: Vec<Vec<Pair>> = Vec::with_capacity(n_multi + 2);
-    // Wave singularity.
-    let wave: Vec<Pair> = nodes
-        .iter()
-        .map(|nd| {
-            let s = Complex64::new(nd.y_m, nd.z_m);
-            let q = Complex64::i() * k * s;
-            let g = exp_ei(q);
-            let standing = (-q).exp();
-            match sym {
-                Symmetry::Symmetric => Pair::combine(-g, Complex64::new(0.0, -PI), standing),
-                Symmetry::Antisymmetric => Pair::combine(
-                    -Complex64::i() * k * g + 1.0 / s,
-                    Complex64::new(0.0, -k * PI),
-                    Complex64::i() * standing,
-                ),
-            }
+    let km = k * form.scale_m;
+    let n_multi = multipole_count(km, form.a1);
+    let orders: Vec<usize> = (1..=n_multi)
+        .map(|m| match sym {
+            Symmetry::Symmetric => 2 * m,
+            Symmetry::Antisymmetric => 2 * m + 1,
         })
         .collect();
-    basis.push(wave);
-    for m in 0..n_multi {
-        let n = match sym {
-            Symmetry::Symmetric => 2 * (m as i32 + 1),
-            Symmetry::Antisymmetric => 2 * (m as i32 + 1) + 1,
-        };
-        basis.push(
-            nodes
-                .iter()
-                .map(|nd| Pair::real(multipole(form, k, n, nd.sigma)))
-                .collect(),
-        );
-    }
-    let mut cols: Vec<Vec<Complex64>> = basis
+    let max_power = orders.last().copied().unwrap_or(2) + 3;
+    let powers = power_table(nodes, max_power);
+    let values: Vec<Vec<Complex64>> = powers
         .iter()
-        .map(|b| b.iter().map(|p| p.psi).collect())
+        .map(|p| orders.iter().map(|&n| multipole(form, km, n, p)).collect())
         .collect();
-    if sym == Symmetry::Antisymmetric {
-        cols.push(vec![Complex64::new(1.0, 0.0); nodes.len()]);
-    }
-    let sols = least_squares(&cols, body_psi)?;
+    let constant = sym == Symmetry::Antisymmetric;
+    let ncol = n_multi + usize::from(constant);
+    let m = DMatrix::from_fn(nodes.len(), ncol, |i, j| {
+        if j < n_multi {
+            values[i][j].im
+        } else {
+            1.0
+        }
+    });
+    let w_psi: Vec<Complex64> = wave.iter().map(|p| p.psi).collect();
+    let sols = least_squares(m, Some(&w_psi), body_psi)?;
     Ok(sols
         .into_iter()
-        .map(|c| {
-            let phi: Vec<Complex64> = (0..nodes.len())
+        .map(|(a, c)| {
+            let phi = (0..nodes.len())
                 .map(|i| {
-                    basis
-                        .iter()
-                        .zip(&c)
-                        .map(|(b, cj)| b[i].phi * cj)
-                        .sum::<Complex64>()
+                    a * wave[i].phi
+                        + values[i]
+                            .iter()
+                            .zip(&c)
+                            .map(|(v, cj)| cj * v.re)
+                            .sum::<Complex64>()
                 })
                 .collect();
-            (phi, c[0])
+            (phi, a)
         })
         .collect())
 }
@@ -410,29 +462,35 @@ fn check_inputs(form: &LewisForm, omega: f64, water: &Water) -> Result<()> {
 }
 
 /// Potentials and coefficients at `omega` (rad/s), solved directly (K Ms <= KMS_MAX).
-fn solve_direct(form: &LewisForm, omega: f64, water: &Water) -> Result<SectionSolution> {
+fn solve_direct(
+    form: &LewisForm,
+    nodes: &[ContourNode],
+    omega: f64,
+    water: &Water,
+) -> Result<SectionSolution> {
     let rho = water.density_kg_m3;
     let g = water.gravity_m_s2;
     let k = omega * omega / g;
-    let nodes = contour_nodes(form);
-    let (psi_heave, psi_sway, psi_roll) = body_stream_functions(&nodes);
-    let heave = solve_class(form, &nodes, k, Symmetry::Symmetric, &[psi_heave])?;
+    let (psi_heave, psi_sway, psi_roll) = body_stream_functions(nodes);
+    let (source, dipole) = wave_singularities(nodes, k);
+    let heave = solve_class(form, nodes, k, Symmetry::Symmetric, &source, &[psi_heave])?;
     let anti = solve_class(
         form,
-        &nodes,
+        nodes,
         k,
         Symmetry::Antisymmetric,
+        &dipole,
         &[psi_sway, psi_roll],
     )?;
     let (phi3, a3) = heave[0].clone();
     let (phi2, a2) = anti[0].clone();
     let (phi4, a4) = anti[1].clone();
     // a - i b / w = -rho int Phi n ds.
-    let f33 = pressure_integral(rho, &nodes, &phi3, 1);
-    let f22 = pressure_integral(rho, &nodes, &phi2, 0);
-    let f24 = pressure_integral(rho, &nodes, &phi4, 0);
-    let f42 = pressure_integral(rho, &nodes, &phi2, 2);
-    let f44 = pressure_integral(rho, &nodes, &phi4, 2);
+    let f33 = pressure_integral(rho, nodes, &phi3, 1);
+    let f22 = pressure_integral(rho, nodes, &phi2, 0);
+    let f24 = pressure_integral(rho, nodes, &phi4, 0);
+    let f42 = pressure_integral(rho, nodes, &phi2, 2);
+    let f44 = pressure_integral(rho, nodes, &phi4, 2);
     // Far-field wave amplitude per unit displacement (y > 0 side).
     let h3 = Complex64::new(0.0, -PI * k) * a3;
     let h2 = k * k * PI * a2;
@@ -515,26 +573,70 @@ fn extrapolate_short_waves(
     }
 }
 
+/// A Lewis section ready to be solved at many frequencies: its contour nodes and its
+/// infinite-frequency solution are computed once.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SectionSolver {
+    form: LewisForm,
+    water: Water,
+    nodes: Vec<ContourNode>,
+    infinite: SectionSolution,
+}
+
+impl SectionSolver {
+    pub fn new(form: &LewisForm, water: &Water) -> Result<Self> {
+        check_inputs(form, 1.0, water)?;
+        let nodes = contour_nodes(form);
+        let infinite = solve_infinite(&nodes, water);
+        Ok(Self {
+            form: *form,
+            water: *water,
+            nodes,
+            infinite,
+        })
+    }
+
+    /// The Gauss nodes the potentials refer to.
+    pub fn nodes(&self) -> &[ContourNode] {
+        &self.nodes
+    }
+
+    /// Infinite-frequency solution (damping and wave amplitudes zero).
+    pub fn infinite(&self) -> &SectionSolution {
+        &self.infinite
+    }
+
+    /// Potentials and coefficients at `omega` (rad/s).
+    pub fn solve(&self, omega: f64) -> Result<SectionSolution> {
+        positive("omega", omega)?;
+        let (form, water, nodes) = (&self.form, &self.water, &self.nodes);
+        let k = omega * omega / water.gravity_m_s2;
+        let kms = k * form.scale_m;
+        if kms <= KMS_MAX {
+            return solve_direct(form, nodes, omega, water);
+        }
+        let omega0 = (KMS_MAX / form.scale_m * water.gravity_m_s2).sqrt();
+        let at_k0 = solve_direct(form, nodes, omega0, water)?;
+        let below_k0 = solve_direct(form, nodes, omega0 / 1.3f64.sqrt(), water)?;
+        Ok(extrapolate_short_waves(
+            &at_k0,
+            &below_k0,
+            &self.infinite,
+            KMS_MAX / kms,
+            omega,
+            water,
+        ))
+    }
+}
+
 /// Potentials (at `contour_nodes(form)`) and coefficients of `form` at `omega` (rad/s).
 pub fn section_solution(form: &LewisForm, omega: f64, water: &Water) -> Result<SectionSolution> {
     check_inputs(form, omega, water)?;
-    let k = omega * omega / water.gravity_m_s2;
-    let kms = k * form.scale_m;
+    let kms = omega * omega / water.gravity_m_s2 * form.scale_m;
     if kms <= KMS_MAX {
-        return solve_direct(form, omega, water);
+        return solve_direct(form, &contour_nodes(form), omega, water);
     }
-    let omega0 = (KMS_MAX / form.scale_m * water.gravity_m_s2).sqrt();
-    let at_k0 = solve_direct(form, omega0, water)?;
-    let below_k0 = solve_direct(form, omega0 / 1.3f64.sqrt(), water)?;
-    let infinite = solve_infinite(form, water);
-    Ok(extrapolate_short_waves(
-        &at_k0,
-        &below_k0,
-        &infinite,
-        KMS_MAX / kms,
-        omega,
-        water,
-    ))
+    SectionSolver::new(form, water)?.solve(omega)
 }
 
 /// 2D coefficients per unit length of `form` at `omega` (rad/s); roll about (y=0, z=0).
@@ -547,34 +649,34 @@ pub fn section_coefficients(
 }
 
 /// Infinite-frequency solution (phi = 0 on the free surface); damping and wave ratios 0.
-fn solve_infinite(form: &LewisForm, water: &Water) -> SectionSolution {
+fn solve_infinite(nodes: &[ContourNode], water: &Water) -> SectionSolution {
     let rho = water.density_kg_m3;
-    let nodes = contour_nodes(form);
-    let (psi_heave, psi_sway, psi_roll) = body_stream_functions(&nodes);
-    let n_terms = 16;
-    // Basis F = i sigma^-m: phi = -Im sigma^-m, psi = Re sigma^-m.
-    let basis = |m: i32| -> Vec<Pair> {
-        nodes
-            .iter()
-            .map(|nd| Pair::real(Complex64::i() * nd.sigma.powi(-m)))
-            .collect()
-    };
-    let solve = |ms: Vec<i32>, constant: bool, rhs: &[Vec<f64>]| -> Vec<Vec<Complex64>> {
-        let b: Vec<Vec<Pair>> = ms.into_iter().map(basis).collect();
-        let mut cols: Vec<Vec<Complex64>> = b
-            .iter()
-            .map(|v| v.iter().map(|p| p.psi).collect())
-            .collect();
-        if constant {
-            cols.push(vec![Complex64::new(1.0, 0.0); nodes.len()]);
-        }
+    let (psi_heave, psi_sway, psi_roll) = body_stream_functions(nodes);
+    let n_terms = 40;
+    let powers = power_table(nodes, 2 * n_terms + 2);
+    // Basis F = i sigma^-m: phi = Re F = -Im sigma^-m, psi = Im F = Re sigma^-m.
+    let solve = |ms: Vec<usize>, constant: bool, rhs: &[Vec<f64>]| -> Vec<Vec<Complex64>> {
+        let ncol = ms.len() + usize::from(constant);
+        let m = DMatrix::from_fn(nodes.len(), ncol, |i, j| {
+            if j < ms.len() {
+                powers[i][ms[j]].re
+            } else {
+                1.0
+            }
+        });
         // The real, well-conditioned system cannot fail for an admissible Lewis form; a
         // failure falls back to zero potentials rather than panicking.
-        let sols = least_squares(&cols, rhs).unwrap_or_else(|_| vec![vec![]; rhs.len()]);
+        let sols = least_squares(m, None, rhs)
+            .unwrap_or_else(|_| vec![(Complex64::new(0.0, 0.0), vec![]); rhs.len()]);
         sols.iter()
-            .map(|c| {
+            .map(|(_, c)| {
                 (0..nodes.len())
-                    .map(|i| b.iter().zip(c).map(|(bj, cj)| bj[i].phi * cj).sum())
+                    .map(|i| {
+                        ms.iter()
+                            .zip(c)
+                            .map(|(&mm, cj)| cj * (-powers[i][mm].im))
+                            .sum()
+                    })
                     .collect()
             })
             .collect()
@@ -590,7 +692,7 @@ fn solve_infinite(form: &LewisForm, water: &Water) -> SectionSolution {
         &[psi_sway, psi_roll],
     );
     let (phi3, phi2, phi4) = (heave[0].clone(), anti[0].clone(), anti[1].clone());
-    let f = |phi: &[Complex64], i: usize| pressure_integral(rho, &nodes, phi, i).re;
+    let f = |phi: &[Complex64], i: usize| pressure_integral(rho, nodes, phi, i).re;
     let coefficients = SectionCoefficients {
         a22: f(&phi2, 0),
         a24: 0.5 * (f(&phi4, 0) + f(&phi2, 2)),
@@ -609,12 +711,12 @@ fn solve_infinite(form: &LewisForm, water: &Water) -> SectionSolution {
 
 /// Infinite-frequency added masses per unit length (damping and wave ratios are zero).
 pub fn section_coefficients_infinite(form: &LewisForm, water: &Water) -> SectionCoefficients {
-    solve_infinite(form, water).coefficients
+    solve_infinite(&contour_nodes(form), water).coefficients
 }
 
 /// Infinite-frequency potentials at `contour_nodes(form)` with their coefficients.
 pub fn section_solution_infinite(form: &LewisForm, water: &Water) -> SectionSolution {
-    solve_infinite(form, water)
+    solve_infinite(&contour_nodes(form), water)
 }
 
 #[cfg(test)]

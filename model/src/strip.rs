@@ -1,307 +1,505 @@
-//! Strip theory at forward speed (Salvesen, Tuck & Faltinsen 1970, "STF"): the hull's
-//! `HydroDatabase` from its Lewis sections and their 2D solutions (`section`).
+//! Strip theory at forward speed (Salvesen-Tuck-Faltinsen 1970): the hull's
+//! `HydroDatabase` from its Lewis sections.
 //!
-//! Radiation: zero-speed strip integrals about G (xi = x - xG): A0_33 = int a33,
-//! A0_35 = -int xi a33, A0_55 = int xi^2 a33, A0_22 = int a22, A0_24 = int a24(G),
-//! A0_44 = int a44(G), A0_26 = int xi a22, A0_46 = int xi a42(G), A0_66 = int xi^2 a22 (same
-//! for B); roll moves from the section's waterline point to G with n4(G) = n4 + zG n2. The
-//! speed terms are applied later to these by `hydrodynamics::radiation_at_speed`.
+//! Frames and signs as DESIGN.md: x forward, y to port, z up, origin midship on the calm
+//! waterline; motions about G = (xG, 0, zG); roll starboard down, pitch bow down positive;
+//! xi = x - xG; complex amplitudes e^{+i w t}; heading beta = direction of wave travel from
+//! +x towards +y (180 deg head seas).
 //!
-//! Excitation per unit wave amplitude (e^{+i w_e t}, phase at the ship-frame origin):
-//! incident potential phi_I = (i g / w) e^{kz} e^{-ik(x cos b + y sin b)} (deep water).
-//! Froude-Krylov: the exact incident pressure rho g e^{kz} e^{-ik(..)} integrated around each
-//! contour, F_j = -int p n_j ds (n out of the body). Diffraction by the 2D Haskind relation
-//! with the section's radiation potentials Phi_j per unit velocity at w_e:
-//! f_j^D = -rho i w_e int_C Phi_j dphi_I/dn ds, with dphi_I/dn = i w e^{..} (n_z - i sin b n_y);
-//! pitch and yaw: F5 = -int xi f3 dx - (U / (i w_e)) F3^D, F6 = int xi f2 dx + (U / (i w_e)) F2^D
-//! (STF eq. for the diffraction moments). Finite depth is not modelled in the 2D problems.
+//! Radiation (zero speed, 2D coefficients of `section` at the oscillation frequency; the
+//! forward-speed terms are applied later by `hydrodynamics::radiation_at_speed`):
+//!   A33 = int a33, A35 = A53 = -int xi a33, A55 = int xi^2 a33,
+//!   A22 = int a22, A24 = int a24G, A44 = int a44G, A26 = int xi a22, A46 = int xi a24G,
+//!   A66 = int xi^2 a22 (B likewise), with the roll of each section moved from the
+//!   waterline centre O to G: a24G = a24 + zG a22, a44G = a44 + 2 zG a24 + zG^2 a22.
+//! Surge radiation is not modelled (zero rows); integrals are trapezoidal over the stations.
+//!
+//! Excitation per unit wave amplitude at ship speed U, incident wave
+//! eta = A cos(w_e t - k(x cos beta + y sin beta)), k = w^2/g, w_e = w - k U cos beta:
+//! - Froude-Krylov: the incident pressure rho g A e^{kz} e^{-ik(x cos b + y sin b)}
+//!   integrated exactly (Gauss nodes) around each Lewis contour: sway, heave, roll about G,
+//!   pitch -int xi f3 and yaw int xi f2; plus the surge force and its pitch lever arm
+//!   int (z - zG) f1 dx from the longitudinal pressure gradient over the section area
+//!   (Gauss's theorem), which makes the long-wave pitch limit exact.
+//! - Diffraction (STF): the 2D Haskind form f_j^D = -i w_e rho int_C phi_j(w_e) dphi_I/dn ds
+//!   with the section radiation potentials at the encounter frequency, and the STF speed
+//!   terms F5^D = -int (xi + U/(i w_e)) f3^D dx, F6^D = int (xi + U/(i w_e)) f2^D dx.
+//!   For w_e < 0 (following seas) phi_j(w_e) = conj phi_j(|w_e|); |w_e| below the lowest
+//!   tabulated encounter frequency uses that frequency's potentials (the w_e factor in f^D
+//!   is kept exact, so the diffraction force still vanishes as w_e -> 0).
+//!
+//! Phases refer to the wave elevation at the ship-frame origin.
+//!
+//! Water is treated as deep (the 2D coefficients are deep-water ones). End (transom) terms
+//! of STF are not included: sections of zero beam or draft at the ends carry no force,
+//! a finite end section is integrated like any other.
 
-use crate::dof::{HEAVE, PITCH, ROLL, SWAY, YAW};
-use crate::error::{ModelError, Result};
+use crate::dof::{HEAVE, PITCH, ROLL, SURGE, SWAY, YAW};
+use crate::error::{finite, invalid, non_negative, positive, ModelError, Result};
 use crate::hull::Hull;
-use crate::hydrodynamics::{encounter_frequency, HydroDatabase};
-use crate::section::{
-    contour_nodes, section_solution, section_solution_infinite, ContourNode, SectionSolution,
-};
+use crate::hydrodynamics::HydroDatabase;
+use crate::lewis::LewisForm;
+use crate::section::{SectionSolution, SectionSolver};
 use crate::water::Water;
 use nalgebra::{Matrix6, Vector6};
 use num_complex::Complex64;
+use std::f64::consts::TAU;
 
-/// Frequencies, headings and speed of a strip-theory database.
+/// Frequencies, headings, speed and water of a strip-theory database.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StripOptions {
-    /// Radiation (oscillation) frequencies, rad/s, ascending.
+    /// Radiation frequencies (rad/s), strictly ascending, > 0.
     pub omega: Vec<f64>,
-    /// Absolute wave frequencies of the excitation table, rad/s, ascending.
+    /// Absolute wave frequencies (rad/s) of the excitation table, strictly ascending, > 0.
     pub excitation_omega: Vec<f64>,
-    /// Headings of the excitation table, rad, ascending in [0, 2 pi).
+    /// Wave headings (rad), strictly ascending in [0, 2 pi).
     pub headings: Vec<f64>,
+    /// Ship speed (m/s) of the excitation table.
     pub speed_m_s: f64,
     pub water: Water,
 }
 
-fn geometric(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+/// Number of encounter frequencies tabulated for the diffraction potentials at U > 0.
+const ENCOUNTER_GRID: usize = 64;
+/// Lowest tabulated encounter frequency as a fraction of sqrt(g/L).
+const ENCOUNTER_MIN_FRACTION: f64 = 0.05;
+
+fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     (0..n)
-        .map(|i| lo * (hi / lo).powf(i as f64 / (n - 1) as f64))
+        .map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
         .collect()
 }
 
 impl StripOptions {
-    /// Radiation 0.1..10 rad/s (covers encounter frequencies of head seas at speed),
-    /// excitation 0.15..3 rad/s, headings every 15 deg.
-    pub fn default_for(_hull: &Hull, speed_m_s: f64) -> Self {
+    /// Default grids scaled with sqrt(g/L) (the numbers are for L = 50 m): radiation
+    /// 0.2..6 rad/s (80 points; strip-theory A33 diverges like log w below w sqrt(L/g) ~ 1),
+    /// excitation 0.15..3 rad/s (100 points), headings every 15 deg, deep sea water.
+    pub fn default_for(hull: &Hull, speed_m_s: f64) -> Self {
+        let water = Water::default();
+        let length = if hull.length_m > 0.0 && hull.length_m.is_finite() {
+            hull.length_m
+        } else {
+            50.0
+        };
+        let scale = (water.gravity_m_s2 / length).sqrt() / (9.81f64 / 50.0).sqrt();
         Self {
-            omega: geometric(0.1, 10.0, 70),
-            excitation_omega: (0..100).map(|i| 0.15 + 2.85 * i as f64 / 99.0).collect(),
+            omega: linspace(0.2 * scale, 6.0 * scale, 80),
+            excitation_omega: linspace(0.15 * scale, 3.0 * scale, 100),
             headings: (0..24).map(|i| (15.0 * i as f64).to_radians()).collect(),
             speed_m_s,
-            water: Water::default(),
+            water,
         }
     }
 
     fn validate(&self) -> Result<()> {
-        crate::error::non_negative("ship.speed", self.speed_m_s)?;
-        let ascending = |v: &[f64]| v.len() >= 2 && v[0] > 0.0 && v.windows(2).all(|w| w[1] > w[0]);
-        if !ascending(&self.omega) || !ascending(&self.excitation_omega) || self.headings.is_empty()
-        {
+        let grid = |name: &str, v: &[f64], min_len: usize| -> Result<()> {
+            if v.len() < min_len {
+                return Err(ModelError::InvalidInput {
+                    name: name.into(),
+                    reason: format!("needs at least {min_len} values"),
+                });
+            }
+            for &w in v {
+                positive(name, w)?;
+            }
+            if v.windows(2).any(|p| !(p[1] > p[0])) {
+                return Err(ModelError::InvalidInput {
+                    name: name.into(),
+                    reason: "must be strictly ascending".into(),
+                });
+            }
+            Ok(())
+        };
+        grid("strip.omega", &self.omega, 2)?;
+        grid("strip.excitation_omega", &self.excitation_omega, 1)?;
+        if self.headings.is_empty() {
             return Err(ModelError::InvalidInput {
-                name: "strip options".into(),
-                reason: "frequency lists must hold at least two ascending positive values, headings at least one".into(),
+                name: "strip.headings".into(),
+                reason: "needs at least one heading".into(),
             });
         }
+        for &h in &self.headings {
+            finite("strip.headings", h)?;
+            if !(0.0..TAU).contains(&h) {
+                return Err(invalid("strip.headings", h, "must lie in [0, 2 pi)"));
+            }
+        }
+        if self.headings.windows(2).any(|p| !(p[1] > p[0])) {
+            return Err(ModelError::InvalidInput {
+                name: "strip.headings".into(),
+                reason: "must be strictly ascending".into(),
+            });
+        }
+        non_negative("ship.speed", self.speed_m_s)?;
+        positive("water.density", self.water.density_kg_m3)?;
+        positive("water.gravity", self.water.gravity_m_s2)?;
         Ok(())
     }
 }
 
-/// A hull section with its 2D solutions on the radiation grid.
+/// One carrying strip: a section with its integration weight.
 struct Strip {
     x_m: f64,
-    nodes: Vec<ContourNode>,
-    /// 2D solutions at each radiation frequency.
-    solutions: Vec<SectionSolution>,
-    infinite: SectionSolution,
+    /// xi = x - xG.
+    xi_m: f64,
+    weight_m: f64,
+    form: LewisForm,
+    solver: SectionSolver,
 }
 
-/// Trapezoid weights of the stations.
-fn trapezoid_weights(x: &[f64]) -> Vec<f64> {
-    let n = x.len();
-    (0..n)
-        .map(|i| {
-            let left = if i > 0 { x[i] - x[i - 1] } else { 0.0 };
-            let right = if i + 1 < n { x[i + 1] - x[i] } else { 0.0 };
-            0.5 * (left + right)
-        })
-        .collect()
-}
-
-/// Zero-speed 6x6 radiation matrix about G from per-section 2D coefficients `c(strip)`
-/// returning (c22, c24 about the waterline, c44 about the waterline, c33).
-fn strip_integral(
-    xs: &[f64],
-    weights: &[f64],
-    coeffs: &[(f64, f64, f64, f64)],
-    xg: f64,
-    zg: f64,
-) -> Matrix6<f64> {
-    let mut m = Matrix6::zeros();
-    for ((&x, &w), &(c22, c24, c44, c33)) in xs.iter().zip(weights).zip(coeffs) {
-        let xi = x - xg;
-        // Roll about G: n4(G) = n4 + zG n2.
-        let c24g = c24 + zg * c22;
-        let c44g = c44 + 2.0 * zg * c24 + zg * zg * c22;
-        m[(SWAY, SWAY)] += w * c22;
-        m[(SWAY, ROLL)] += w * c24g;
-        m[(ROLL, ROLL)] += w * c44g;
-        m[(HEAVE, HEAVE)] += w * c33;
-        m[(HEAVE, PITCH)] -= w * xi * c33;
-        m[(PITCH, PITCH)] += w * xi * xi * c33;
-        m[(SWAY, YAW)] += w * xi * c22;
-        m[(ROLL, YAW)] += w * xi * c24g;
-        m[(YAW, YAW)] += w * xi * xi * c22;
+fn validate_hull(hull: &Hull) -> Result<()> {
+    positive("hull.length", hull.length_m)?;
+    if hull.sections.len() < 2 {
+        return Err(ModelError::InvalidInput {
+            name: "hull.sections".into(),
+            reason: "needs at least two sections".into(),
+        });
     }
-    for (i, j) in [(SWAY, ROLL), (HEAVE, PITCH), (SWAY, YAW), (ROLL, YAW)] {
+    for s in &hull.sections {
+        finite("section.x", s.x_m)?;
+        non_negative("section.beam", s.beam_m)?;
+        non_negative("section.draft", s.draft_m)?;
+    }
+    if hull.sections.windows(2).any(|p| !(p[1].x_m > p[0].x_m)) {
+        return Err(ModelError::InvalidInput {
+            name: "hull.sections".into(),
+            reason: "stations must be strictly ascending from stern to bow".into(),
+        });
+    }
+    positive("hull.mass", hull.mass.mass_kg)?;
+    finite("hull.xg", hull.mass.xg_m)?;
+    finite("hull.zg", hull.mass.zg_m)?;
+    Ok(())
+}
+
+/// Carrying strips with trapezoidal weights; sections of zero beam or draft carry nothing.
+fn strips(hull: &Hull, water: &Water) -> Result<Vec<Strip>> {
+    let s = &hull.sections;
+    let n = s.len();
+    let mut out = Vec::new();
+    for (i, sec) in s.iter().enumerate() {
+        let left = if i > 0 { sec.x_m - s[i - 1].x_m } else { 0.0 };
+        let right = if i + 1 < n {
+            s[i + 1].x_m - sec.x_m
+        } else {
+            0.0
+        };
+        if !(sec.beam_m > 0.0 && sec.draft_m > 0.0) {
+            continue;
+        }
+        let form = sec.lewis()?;
+        out.push(Strip {
+            x_m: sec.x_m,
+            xi_m: sec.x_m - hull.mass.xg_m,
+            weight_m: 0.5 * (left + right),
+            form,
+            solver: SectionSolver::new(&form, water)?,
+        });
+    }
+    if out.is_empty() {
+        return Err(ModelError::InvalidInput {
+            name: "hull.sections".into(),
+            reason: "no section has both beam and draft > 0".into(),
+        });
+    }
+    Ok(out)
+}
+
+/// Hydrostatic restoring matrix about G from the sections (trapezoidal in x):
+/// C33 = rho g AWL, C35 = C53 = -rho g int b xi, C55 = rho g int b xi^2 + rho g V (zB - zG),
+/// C44 = rho g (IT + V (zB - zG)), IT = int b^3/12.
+fn hydrostatic_matrix(strips: &[Strip], water: &Water, zg: f64) -> Matrix6<f64> {
+    let rg = water.density_kg_m3 * water.gravity_m_s2;
+    let (mut awl, mut m1, mut m2, mut it, mut vol, mut vz) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    for s in strips {
+        let (w, b, xi) = (s.weight_m, s.form.beam_m, s.xi_m);
+        let area = s.form.area_m2();
+        awl += w * b;
+        m1 += w * b * xi;
+        m2 += w * b * xi * xi;
+        it += w * b.powi(3) / 12.0;
+        vol += w * area;
+        vz -= w * area * s.form.centroid_depth_m();
+    }
+    let zb = if vol > 0.0 { vz / vol } else { 0.0 };
+    let mut c = Matrix6::zeros();
+    c[(HEAVE, HEAVE)] = rg * awl;
+    c[(HEAVE, PITCH)] = -rg * m1;
+    c[(PITCH, HEAVE)] = -rg * m1;
+    c[(PITCH, PITCH)] = rg * m2 + rg * vol * (zb - zg);
+    c[(ROLL, ROLL)] = rg * (it + vol * (zb - zg));
+    c
+}
+
+/// Sectional (a or b) values about the waterline centre O.
+#[derive(Clone, Copy)]
+struct Sectional {
+    s22: f64,
+    s24: f64,
+    s44: f64,
+    s33: f64,
+}
+
+/// Strip integrals of sectional values into a 6x6 matrix about G (module doc).
+fn assemble(strips: &[Strip], values: &[Sectional], zg: f64) -> Matrix6<f64> {
+    let mut m = Matrix6::zeros();
+    for (s, v) in strips.iter().zip(values) {
+        let (w, xi) = (s.weight_m, s.xi_m);
+        let s24g = v.s24 + zg * v.s22;
+        let s44g = v.s44 + 2.0 * zg * v.s24 + zg * zg * v.s22;
+        m[(SWAY, SWAY)] += w * v.s22;
+        m[(SWAY, ROLL)] += w * s24g;
+        m[(ROLL, ROLL)] += w * s44g;
+        m[(SWAY, YAW)] += w * xi * v.s22;
+        m[(ROLL, YAW)] += w * xi * s24g;
+        m[(YAW, YAW)] += w * xi * xi * v.s22;
+        m[(HEAVE, HEAVE)] += w * v.s33;
+        m[(HEAVE, PITCH)] -= w * xi * v.s33;
+        m[(PITCH, PITCH)] += w * xi * xi * v.s33;
+    }
+    for (i, j) in [(SWAY, ROLL), (SWAY, YAW), (ROLL, YAW), (HEAVE, PITCH)] {
         m[(j, i)] = m[(i, j)];
     }
     m
 }
 
-fn coefficient_tuple(s: &SectionSolution, damping: bool) -> (f64, f64, f64, f64) {
-    let c = &s.coefficients;
-    if damping {
-        (c.b22, c.b24, c.b44, c.b33)
-    } else {
-        (c.a22, c.a24, c.a44, c.a33)
+fn added_mass_values(sol: &SectionSolution) -> Sectional {
+    let c = sol.coefficients;
+    Sectional {
+        s22: c.a22,
+        s24: c.a24,
+        s44: c.a44,
+        s33: c.a33,
     }
 }
 
-/// Potentials (sway, heave, roll about the waterline) interpolated linearly in frequency.
-fn potentials_at(strip: &Strip, grid: &[f64], omega: f64) -> [Vec<Complex64>; 3] {
-    let n = grid.len();
-    let (i, t) = if omega <= grid[0] {
-        (0, 0.0)
-    } else if omega >= grid[n - 1] {
-        (n - 2, 1.0)
-    } else {
-        let i = grid.partition_point(|&v| v <= omega) - 1;
-        (i, (omega - grid[i]) / (grid[i + 1] - grid[i]))
-    };
-    let (a, b) = (&strip.solutions[i], &strip.solutions[i + 1]);
-    let mix = |p: &[Complex64], q: &[Complex64]| -> Vec<Complex64> {
-        p.iter()
-            .zip(q)
-            .map(|(x, y)| x * (1.0 - t) + y * t)
-            .collect()
-    };
-    [
-        mix(&a.sway, &b.sway),
-        mix(&a.heave, &b.heave),
-        mix(&a.roll, &b.roll),
-    ]
-}
-
-/// Sectional excitation (sway, heave, roll about G) per unit length and unit amplitude,
-/// split into Froude-Krylov + diffraction, and the diffraction part alone (for the STF
-/// speed terms of the moments).
-#[allow(clippy::too_many_arguments)]
-fn sectional_excitation(
-    strip: &Strip,
-    potentials: &[Vec<Complex64>; 3],
-    k: f64,
-    omega: f64,
-    omega_e: f64,
-    heading: f64,
-    zg: f64,
-    water: &Water,
-) -> ([Complex64; 3], [Complex64; 3]) {
-    let rho = water.density_kg_m3;
-    let g = water.gravity_m_s2;
-    let sb = heading.sin();
-    let i = Complex64::i();
-    let mut total = [Complex64::new(0.0, 0.0); 3];
-    let mut diffraction = [Complex64::new(0.0, 0.0); 3];
-    for (side, sign) in [(0, 1.0), (1, -1.0)] {
-        let _ = side;
-        for (n, node) in strip.nodes.iter().enumerate() {
-            let y = sign * node.y_m;
-            let z = node.z_m;
-            // Normal components times ds on this side (mirror flips n_y).
-            let ny = sign * node.dz_m;
-            let nz = -node.dy_m;
-            let n4g = y * nz - (z - zg) * ny;
-            let e = Complex64::from_polar((k * z).exp(), -k * y * sb);
-            // Froude-Krylov: F_j = -int p n_j, p = rho g e.
-            let p = e * (rho * g);
-            total[0] -= p * ny;
-            total[1] -= p * nz;
-            total[2] -= p * n4g;
-            // Diffraction: f_j = -rho i w_e int Phi_j dphi_I/dn, dphi_I/dn = i w e (n_z - i sb n_y).
-            let dphidn = i * omega * e * (nz - i * sb * ny);
-            let phi2 = potentials[0][n] * sign;
-            let phi3 = potentials[1][n];
-            let phi4g = potentials[2][n] * sign + phi2 * zg;
-            let factor = -i * (rho * omega_e) * dphidn;
-            let d = [factor * phi2, factor * phi3, factor * phi4g];
-            for j in 0..3 {
-                total[j] += d[j];
-                diffraction[j] += d[j];
-            }
-        }
+fn damping_values(sol: &SectionSolution) -> Sectional {
+    let c = sol.coefficients;
+    Sectional {
+        s22: c.b22,
+        s24: c.b24,
+        s44: c.b44,
+        s33: c.b33,
     }
-    (total, diffraction)
 }
 
-/// The strip-theory hydrodynamic database of `hull`.
-pub fn hydro_database(hull: &Hull, options: &StripOptions) -> Result<HydroDatabase> {
-    hull.validate()?;
-    options.validate()?;
-    let water = &options.water;
-    let (xg, zg) = (hull.mass.xg_m, hull.mass.zg_m);
-    let mut strips = Vec::new();
-    for s in hull.sections.iter().filter(|s| !s.is_degenerate()) {
-        let form = s.lewis()?;
-        let solutions = options
-            .omega
+/// Section potentials tabulated on encounter frequencies, `[frequency][strip]`.
+struct EncounterTable {
+    omega: Vec<f64>,
+    log_omega: Vec<f64>,
+    solutions: Vec<Vec<SectionSolution>>,
+}
+
+impl EncounterTable {
+    fn new(strips: &[Strip], omega: Vec<f64>) -> Result<Self> {
+        let solutions = omega
             .iter()
-            .map(|&w| section_solution(&form, w, water))
-            .collect::<Result<Vec<_>>>()?;
-        strips.push(Strip {
-            x_m: s.x_m,
-            nodes: contour_nodes(&form),
+            .map(|&w| strips.iter().map(|s| s.solver.solve(w)).collect())
+            .collect::<Result<Vec<Vec<_>>>>()?;
+        Ok(Self {
+            log_omega: omega.iter().map(|w| w.ln()).collect(),
+            omega,
             solutions,
-            infinite: section_solution_infinite(&form, water),
-        });
+        })
     }
-    // Trapezoid over all stations (degenerate end sections contribute zero).
-    let all_x = hull.stations_m();
-    let all_w = trapezoid_weights(&all_x);
-    let (xs, ws): (Vec<f64>, Vec<f64>) = hull
-        .sections
-        .iter()
-        .zip(all_w)
-        .filter(|(s, _)| !s.is_degenerate())
-        .map(|(s, w)| (s.x_m, w))
-        .unzip();
-    let integral = |f: &dyn Fn(&Strip) -> (f64, f64, f64, f64)| -> Matrix6<f64> {
-        let c: Vec<_> = strips.iter().map(f).collect();
-        strip_integral(&xs, &ws, &c, xg, zg)
-    };
-    let added_mass = (0..options.omega.len())
-        .map(|n| integral(&|s: &Strip| coefficient_tuple(&s.solutions[n], false)))
-        .collect();
-    let damping = (0..options.omega.len())
-        .map(|n| integral(&|s: &Strip| coefficient_tuple(&s.solutions[n], true)))
-        .collect();
-    let added_mass_infinite = integral(&|s: &Strip| coefficient_tuple(&s.infinite, false));
 
-    let u = options.speed_m_s;
-    let mut excitation = Vec::with_capacity(options.headings.len());
-    for &beta in &options.headings {
-        let mut row = Vec::with_capacity(options.excitation_omega.len());
-        for &w in &options.excitation_omega {
-            let k = water.wavenumber(w);
-            let we = encounter_frequency(w, k, u, beta);
-            let we_abs = we.abs().max(1e-6);
-            let mut f = Vector6::<Complex64>::zeros();
-            let mut fd = [Complex64::new(0.0, 0.0); 3];
-            for (strip, &weight) in strips.iter().zip(&ws) {
-                let pot = potentials_at(strip, &options.omega, we_abs);
-                // For w_e < 0 the 2D problem runs at |w_e| with conjugate time dependence.
-                let pot = if we < 0.0 {
-                    pot.map(|v| v.iter().map(|c| c.conj()).collect())
-                } else {
-                    pot
-                };
-                let (t, d) = sectional_excitation(strip, &pot, k, w, we, beta, zg, water);
-                let phase = Complex64::from_polar(weight, -k * strip.x_m * beta.cos());
-                let xi = strip.x_m - xg;
-                f[SWAY] += t[0] * phase;
-                f[HEAVE] += t[1] * phase;
-                f[ROLL] += t[2] * phase;
-                f[PITCH] -= t[1] * phase * xi;
-                f[YAW] += t[0] * phase * xi;
-                for j in 0..3 {
-                    fd[j] += d[j] * phase;
-                }
+    /// Potentials (sway, heave, roll) of strip `j` at signed encounter frequency `we`,
+    /// linear in ln|w_e| between tabulated frequencies, clamped at the table's ends.
+    fn potentials(&self, j: usize, we: f64, out: &mut [Vec<Complex64>; 3]) {
+        let n = self.omega.len();
+        let x = we.abs().max(self.omega[0]).ln();
+        let (i, t) = if n == 1 || x <= self.log_omega[0] {
+            (0, 0.0)
+        } else if x >= self.log_omega[n - 1] {
+            (n - 2, 1.0)
+        } else {
+            let i = self.log_omega.partition_point(|&v| v <= x) - 1;
+            (
+                i,
+                (x - self.log_omega[i]) / (self.log_omega[i + 1] - self.log_omega[i]),
+            )
+        };
+        let a = &self.solutions[i][j];
+        let b = if n == 1 { a } else { &self.solutions[i + 1][j] };
+        let fa = [&a.sway, &a.heave, &a.roll];
+        let fb = [&b.sway, &b.heave, &b.roll];
+        for m in 0..3 {
+            for (k, o) in out[m].iter_mut().enumerate() {
+                let v = fa[m][k] * (1.0 - t) + fb[m][k] * t;
+                *o = if we < 0.0 { v.conj() } else { v };
             }
-            // STF speed terms of the diffraction moments.
-            let iwe = Complex64::new(0.0, we_abs.copysign(we));
-            f[PITCH] -= fd[1] * u / iwe;
-            f[YAW] += fd[0] * u / iwe;
-            row.push(f);
         }
-        excitation.push(row);
     }
+}
+
+/// Encounter frequencies to tabulate: the excitation grid itself at zero speed; at speed
+/// the needed |w_e| values themselves when there are at most ENCOUNTER_GRID of them, else
+/// a logarithmic grid over their range (|w_e| floored at ENCOUNTER_MIN_FRACTION sqrt(g/L)).
+fn encounter_grid(options: &StripOptions, length_m: f64) -> Vec<f64> {
+    let u = options.speed_m_s;
+    if u == 0.0 {
+        return options.excitation_omega.clone();
+    }
+    let g = options.water.gravity_m_s2;
+    let floor = ENCOUNTER_MIN_FRACTION * (g / length_m).sqrt();
+    let mut needed: Vec<f64> = options
+        .excitation_omega
+        .iter()
+        .flat_map(|&w| {
+            options
+                .headings
+                .iter()
+                .map(move |&b| (w - w * w / g * u * b.cos()).abs().max(floor))
+        })
+        .collect();
+    needed.sort_by(f64::total_cmp);
+    needed.dedup();
+    if needed.len() <= ENCOUNTER_GRID {
+        return needed;
+    }
+    let (llo, lhi) = (needed[0].ln(), needed[needed.len() - 1].ln());
+    (0..ENCOUNTER_GRID)
+        .map(|i| (llo + (lhi - llo) * i as f64 / (ENCOUNTER_GRID - 1) as f64).exp())
+        .collect()
+}
+
+/// Excitation (per unit wave amplitude, about G) of one wave component.
+fn excitation_of_wave(
+    strips: &[Strip],
+    table: &EncounterTable,
+    omega: f64,
+    heading: f64,
+    options: &StripOptions,
+    zg: f64,
+    buffer: &mut [Vec<Complex64>; 3],
+) -> Vector6<Complex64> {
+    let rho = options.water.density_kg_m3;
+    let g = options.water.gravity_m_s2;
+    let u = options.speed_m_s;
+    let k = omega * omega / g;
+    let (sb, cb) = heading.sin_cos();
+    let we = omega - k * u * cb;
+    let i = Complex64::i();
+    let mut x = Vector6::<Complex64>::zeros();
+    for (j, s) in strips.iter().enumerate() {
+        table.potentials(j, we, buffer);
+        let nodes = s.solver.nodes();
+        // Froude-Krylov sums (half contour, doubled by symmetry) and the 2D Haskind
+        // integrals of the diffraction force divided by w_e.
+        let (mut fk3, mut fk2, mut fk4) = (0.0, 0.0, 0.0);
+        let (mut area_p, mut area_zp) = (0.0, 0.0);
+        let (mut d3, mut d2, mut d4) = (
+            Complex64::new(0.0, 0.0),
+            Complex64::new(0.0, 0.0),
+            Complex64::new(0.0, 0.0),
+        );
+        let ks = k * sb;
+        for (n, nd) in nodes.iter().enumerate() {
+            let e = (k * nd.z_m).exp();
+            let (sa, ca) = (ks * nd.y_m).sin_cos();
+            let ny = nd.dz_m;
+            let nz = -nd.dy_m;
+            let n4 = -(nd.y_m * nd.dy_m + nd.z_m * nd.dz_m);
+            fk3 += e * ca * nz;
+            fk2 += e * sa * ny;
+            fk4 += e * sa * n4;
+            // int_0^y cos(ks y') dy' for the area integrals (Green's theorem, dz).
+            let sy = if (ks * nd.y_m).abs() < 1e-6 {
+                nd.y_m
+            } else {
+                sa / ks
+            };
+            area_p += e * sy * nd.dz_m;
+            area_zp += (nd.z_m - zg) * e * sy * nd.dz_m;
+            let sym = e * (ca * nz - sb * sa * ny);
+            let anti = e * (sa * nz + sb * ca * ny);
+            d3 += buffer[1][n] * sym;
+            d2 += buffer[0][n] * anti;
+            d4 += buffer[2][n] * anti;
+        }
+        // f = -int p n ds, p = rho g e^{kz} e^{-ik y sin b}; the odd part gives 2i sin.
+        let f3 = Complex64::new(-2.0 * rho * g * fk3, 0.0);
+        let f2 = i * (2.0 * rho * g * fk2);
+        let f4 = i * (2.0 * rho * g * fk4);
+        // Surge FK: f1 = i k cos b int_A p dA; pitch lever int_A (z - zG) p dA.
+        let f1 = i * (k * cb * 2.0 * rho * g * area_p);
+        let m5_long = i * (k * cb * 2.0 * rho * g * area_zp);
+        // Diffraction / w_e: g3 = 2 rho w int phi3 ..., g2,4 = -2 i rho w int phi ...
+        let g3 = d3 * (2.0 * rho * omega);
+        let g2 = d2 * (-2.0 * i * rho * omega);
+        let g4 = d4 * (-2.0 * i * rho * omega);
+        let total3 = f3 + g3 * we;
+        let total2 = f2 + g2 * we;
+        let total4 = f4 + zg * f2 + (g4 + g2 * zg) * we;
+        let phase = Complex64::from_polar(s.weight_m, -k * s.x_m * cb);
+        let xi = s.xi_m;
+        x[SURGE] += f1 * phase;
+        x[SWAY] += total2 * phase;
+        x[HEAVE] += total3 * phase;
+        x[ROLL] += total4 * phase;
+        // -(U/(i w_e)) f3^D = i U g3 ; (U/(i w_e)) f2^D = -i U g2.
+        x[PITCH] += (-total3 * xi + i * u * g3 + m5_long) * phase;
+        x[YAW] += (total2 * xi - i * u * g2) * phase;
+    }
+    x
+}
+
+/// The strip-theory hydrodynamic database of `hull` (module doc for the method).
+pub fn hydro_database(hull: &Hull, options: &StripOptions) -> Result<HydroDatabase> {
+    validate_hull(hull)?;
+    options.validate()?;
+    let water = options.water;
+    let zg = hull.mass.zg_m;
+    let strips = strips(hull, &water)?;
+    let mut added_mass = Vec::with_capacity(options.omega.len());
+    let mut damping = Vec::with_capacity(options.omega.len());
+    for &w in &options.omega {
+        let sols = strips
+            .iter()
+            .map(|s| s.solver.solve(w))
+            .collect::<Result<Vec<_>>>()?;
+        let a: Vec<Sectional> = sols.iter().map(added_mass_values).collect();
+        let b: Vec<Sectional> = sols.iter().map(damping_values).collect();
+        added_mass.push(assemble(&strips, &a, zg));
+        damping.push(assemble(&strips, &b, zg));
+    }
+    let a_inf: Vec<Sectional> = strips
+        .iter()
+        .map(|s| added_mass_values(s.solver.infinite()))
+        .collect();
+    let added_mass_infinite = assemble(&strips, &a_inf, zg);
+    let table = EncounterTable::new(&strips, encounter_grid(options, hull.length_m))?;
+    let n_nodes = strips[0].solver.nodes().len();
+    let mut buffer = [
+        vec![Complex64::new(0.0, 0.0); n_nodes],
+        vec![Complex64::new(0.0, 0.0); n_nodes],
+        vec![Complex64::new(0.0, 0.0); n_nodes],
+    ];
+    let excitation = options
+        .headings
+        .iter()
+        .map(|&beta| {
+            options
+                .excitation_omega
+                .iter()
+                .map(|&w| excitation_of_wave(&strips, &table, w, beta, options, zg, &mut buffer))
+                .collect()
+        })
+        .collect();
     let db = HydroDatabase {
-        source: format!("strip theory ({})", hull.name),
+        source: format!(
+            "strip theory ({}, Ursell-Tasai Lewis sections, STF, deep water)",
+            hull.name
+        ),
         omega: options.omega.clone(),
         added_mass,
         damping,
         added_mass_infinite,
-        hydrostatics: hull.hydrostatics(water).restoring,
+        hydrostatics: hydrostatic_matrix(&strips, &water, zg),
         headings: options.headings.clone(),
         excitation_omega: options.excitation_omega.clone(),
         excitation,
-        excitation_speed: u,
+        excitation_speed: options.speed_m_s,
     };
     db.validate()?;
     Ok(db)
