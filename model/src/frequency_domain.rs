@@ -192,3 +192,43 @@ pub fn natural_frequency(def: &ShipDefinition, dof: usize) -> Result<f64> {
         reason: "fixed-point iteration did not converge".into(),
     })
 }
+
+/// Damped natural frequency of the coupled linear ship near `guess`: the complex root w of
+/// det Z(w) = 0 with A and B taken at Re w (tabulated data continued off the real axis); a
+/// free decay then behaves like e^{-Im(w) t} cos(Re(w) t). Found by the secant method.
+pub fn damped_natural_frequency(def: &ShipDefinition, guess: Complex64) -> Result<Complex64> {
+    let det = |w: Complex64| -> Complex64 {
+        let wr = w.re.abs().max(1e-6);
+        let (a, b) = radiation_4dof(def, wr);
+        let m = restrict(&def.mass_matrix) + a;
+        let c = restrict(&def.database.hydrostatics);
+        let bt = b + restrict(&def.viscous_damping);
+        let i = Complex64::i();
+        Matrix4::from_fn(|r, s| -w * w * m[(r, s)] + i * w * bt[(r, s)] + c[(r, s)]).determinant()
+    };
+    let mut w0 = guess;
+    let mut w1 = guess * Complex64::new(1.001, 0.0);
+    let (mut f0, mut f1) = (det(w0), det(w1));
+    for _ in 0..100 {
+        let mut dw = -f1 * (w1 - w0) / (f1 - f0);
+        if !(dw.re.is_finite() && dw.im.is_finite()) {
+            break;
+        }
+        // Short steps keep the iteration on the root nearest the guess.
+        let limit = 0.05 * w1.norm();
+        if dw.norm() > limit {
+            dw *= limit / dw.norm();
+        }
+        w0 = w1;
+        f0 = f1;
+        w1 += dw;
+        f1 = det(w1);
+        if dw.norm() < 1e-12 * w1.norm() {
+            return Ok(w1);
+        }
+    }
+    Err(ModelError::Numerical {
+        what: "damped natural frequency".into(),
+        reason: format!("no root of det Z(w) found near {guess}"),
+    })
+}
