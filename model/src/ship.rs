@@ -581,6 +581,9 @@ impl ConvolutionMemory {
                     .map(|m| m[(SHIP_DOFS[i], SHIP_DOFS[j])])
                     .collect();
                 if b.iter().all(|v| *v == 0.0) {
+                    // No coupling: an empty kernel costs nothing in `convolve`.
+                    kernel[i][j].clear();
+                    kernel_integral[i][j].clear();
                     continue;
                 }
                 for (k, value) in kernel[i][j].iter_mut().enumerate() {
@@ -619,6 +622,9 @@ impl ConvolutionMemory {
     /// Trapezoid rule of int_0^T kernel(tau) signal(t - tau) dtau over the ring buffer.
     fn convolve(&self, kernel: &[f64], history: &[[f64; 4]], dof: usize) -> f64 {
         let n = kernel.len();
+        if n == 0 {
+            return 0.0;
+        }
         let mut sum = 0.0;
         for (k, kv) in kernel.iter().enumerate() {
             let idx = (self.head + n - k) % n;
