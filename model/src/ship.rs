@@ -343,10 +343,42 @@ struct Dynamics<'a> {
     external_force: [f64; 4],
     /// Convolution method: memory force mu(t) = mu0 + (t - t0) mu_rate over the step.
     memory_extrapolation: Option<(f64, [f64; 4], [f64; 4])>,
+    /// Excitation precomputed at the RK4 stage times (t, t + h/2, t + h) of the step.
+    excitation_at_stages: Option<[(f64, [f64; 4]); 3]>,
+}
+
+/// Excitation sums at t, t + h/2 and t + h with one sin/cos per component: the later times
+/// follow by rotating the phasor e^{i w_e t} by e^{i w_e h/2}.
+fn excitation_at_stages(
+    excitation: &[ExcitationComponent],
+    waves: &WaveField,
+    t: f64,
+    h: f64,
+) -> [(f64, [f64; 4]); 3] {
+    let times = [t, t + 0.5 * h, t + h];
+    let mut f = [[0.0; 4]; 3];
+    for c in excitation {
+        let (s, co) = (c.omega_e * t).sin_cos();
+        let (sh, ch) = (0.5 * c.omega_e * h).sin_cos();
+        let mut p = Complex64::new(co, s);
+        let r = Complex64::new(ch, sh);
+        for fk in f.iter_mut() {
+            for (fi, x) in fk.iter_mut().zip(c.force.iter()) {
+                *fi += x.re * p.re - x.im * p.im;
+            }
+            p *= r;
+        }
+    }
+    [0, 1, 2].map(|k| (times[k], f[k].map(|v| v * waves.ramp(times[k]))))
 }
 
 impl Dynamics<'_> {
     fn excitation_force(&self, t: f64) -> [f64; 4] {
+        if let Some(stages) = &self.excitation_at_stages {
+            if let Some((_, f)) = stages.iter().find(|(ts, _)| *ts == t) {
+                return *f;
+            }
+        }
         let mut f = [0.0; 4];
         for c in self.excitation {
             let (s, co) = (c.omega_e * t).sin_cos();
@@ -428,6 +460,7 @@ impl Ship {
                 .convolution
                 .as_ref()
                 .map(|c| c.extrapolation(self.time_s)),
+            excitation_at_stages: None,
         }
     }
 
@@ -525,6 +558,12 @@ impl Ship {
                 waves: &self.waves,
                 external_force: self.external_force,
                 memory_extrapolation: self.convolution.as_ref().map(|c| c.extrapolation(t)),
+                excitation_at_stages: Some(excitation_at_stages(
+                    &self.excitation,
+                    &self.waves,
+                    t,
+                    h,
+                )),
             };
             self.rk4.step(&dynamics, t, &mut self.state, h);
             // The last sub-step lands exactly on the end of the interval.
