@@ -177,7 +177,8 @@ pub fn radiation_at_speed(
 /// Encounter frequency w_e = w - k U cos(beta) for a wave of absolute frequency `omega` and
 /// wavenumber `k` (DESIGN.md: beta = 180 deg is head seas, so w_e > w there).
 pub fn encounter_frequency(omega: f64, wavenumber: f64, speed: f64, heading: f64) -> f64 {
-    omega - wavenumber * speed * heading.cos()
+    // libm: the same cosine on every platform, so seeded seas stay bit-identical.
+    omega - wavenumber * speed * libm::cos(heading)
 }
 
 #[cfg(test)]

@@ -38,7 +38,6 @@ use crate::dof::{HEAVE, PITCH, ROLL, SURGE, SWAY, YAW};
 use crate::error::{finite, invalid, non_negative, positive, ModelError, Result};
 use crate::hull::Hull;
 use crate::hydrodynamics::HydroDatabase;
-use crate::lewis::LewisForm;
 use crate::section::{SectionSolution, SectionSolver};
 use crate::water::Water;
 use nalgebra::{Matrix6, Vector6};
@@ -143,7 +142,6 @@ struct Strip {
     /// xi = x - xG.
     xi_m: f64,
     weight_m: f64,
-    form: LewisForm,
     solver: SectionSolver,
 }
 
@@ -192,7 +190,6 @@ fn strips(hull: &Hull, water: &Water) -> Result<Vec<Strip>> {
             x_m: sec.x_m,
             xi_m: sec.x_m - hull.mass.xg_m,
             weight_m: 0.5 * (left + right),
-            form,
             solver: SectionSolver::new(&form, water)?,
         });
     }
@@ -203,32 +200,6 @@ fn strips(hull: &Hull, water: &Water) -> Result<Vec<Strip>> {
         });
     }
     Ok(out)
-}
-
-/// Hydrostatic restoring matrix about G from the sections (trapezoidal in x):
-/// C33 = rho g AWL, C35 = C53 = -rho g int b xi, C55 = rho g int b xi^2 + rho g V (zB - zG),
-/// C44 = rho g (IT + V (zB - zG)), IT = int b^3/12.
-fn hydrostatic_matrix(strips: &[Strip], water: &Water, zg: f64) -> Matrix6<f64> {
-    let rg = water.density_kg_m3 * water.gravity_m_s2;
-    let (mut awl, mut m1, mut m2, mut it, mut vol, mut vz) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-    for s in strips {
-        let (w, b, xi) = (s.weight_m, s.form.beam_m, s.xi_m);
-        let area = s.form.area_m2();
-        awl += w * b;
-        m1 += w * b * xi;
-        m2 += w * b * xi * xi;
-        it += w * b.powi(3) / 12.0;
-        vol += w * area;
-        vz -= w * area * s.form.centroid_depth_m();
-    }
-    let zb = if vol > 0.0 { vz / vol } else { 0.0 };
-    let mut c = Matrix6::zeros();
-    c[(HEAVE, HEAVE)] = rg * awl;
-    c[(HEAVE, PITCH)] = -rg * m1;
-    c[(PITCH, HEAVE)] = -rg * m1;
-    c[(PITCH, PITCH)] = rg * m2 + rg * vol * (zb - zg);
-    c[(ROLL, ROLL)] = rg * (it + vol * (zb - zg));
-    c
 }
 
 /// Sectional (a or b) values about the waterline centre O.
@@ -495,7 +466,7 @@ pub fn hydro_database(hull: &Hull, options: &StripOptions) -> Result<HydroDataba
         added_mass,
         damping,
         added_mass_infinite,
-        hydrostatics: hydrostatic_matrix(&strips, &water, zg),
+        hydrostatics: hull.hydrostatics(&water).restoring,
         headings: options.headings.clone(),
         excitation_omega: options.excitation_omega.clone(),
         excitation,

@@ -47,27 +47,46 @@ impl Water {
     }
 
     /// Wavenumber (rad/m) of a linear wave of frequency `omega` (rad/s): w^2 = g k tanh(k h),
-    /// solved by Newton's method from the deep-water value; k = w^2/g in deep water.
+    /// k = w^2/g in deep water. Safeguarded Newton on y = k h from Guo's explicit
+    /// approximation; libm keeps the result identical on every platform.
     pub fn wavenumber(&self, omega: f64) -> f64 {
         let g = self.gravity_m_s2;
+        let depth = self.depth_m;
         let k_deep = omega * omega / g;
-        if self.is_deep() || k_deep * self.depth_m > 20.0 {
+        if depth.is_infinite() {
             return k_deep;
         }
-        let h = self.depth_m;
-        // Start from k_deep / sqrt(tanh(k_deep h)) (exact in both limits), then Newton.
-        let mut k = k_deep / (k_deep * h).tanh().sqrt();
-        for _ in 0..50 {
-            let t = (k * h).tanh();
-            let f = g * k * t - omega * omega;
-            let df = g * t + g * k * h * (1.0 - t * t);
-            let dk = f / df;
-            k -= dk;
-            if dk.abs() < 1e-14 * k {
+        let x = k_deep * depth;
+        if x > 40.0 {
+            // tanh(40) = 1 to 35 digits.
+            return k_deep;
+        }
+        let mut lo = x.max(libm::sqrt(x));
+        let mut hi = x / libm::tanh(lo);
+        let mut y = x * libm::pow(-libm::expm1(-libm::pow(x, 1.25)), -0.4);
+        if !(y > lo && y < hi) {
+            y = 0.5 * (lo + hi);
+        }
+        for _ in 0..100 {
+            let t = libm::tanh(y);
+            let f = y * t - x;
+            if f > 0.0 {
+                hi = y;
+            } else {
+                lo = y;
+            }
+            let df = t + y * (1.0 - t * t);
+            let mut next = y - f / df;
+            if !(next > lo && next < hi) {
+                next = 0.5 * (lo + hi);
+            }
+            let step = (next - y).abs();
+            y = next;
+            if step <= 4.0 * f64::EPSILON * y || hi - lo <= 4.0 * f64::EPSILON * y {
                 break;
             }
         }
-        k
+        y / depth
     }
 }
 

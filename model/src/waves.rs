@@ -452,49 +452,7 @@ impl SpreadingTable {
 pub fn wavenumber(omega: f64, water: &Water) -> Result<f64> {
     positive("wave.omega", omega)?;
     validate_water(water)?;
-    Ok(wavenumber_unchecked(
-        omega,
-        water.gravity_m_s2,
-        water.depth_m,
-    ))
-}
-
-fn wavenumber_unchecked(omega: f64, g: f64, depth: f64) -> f64 {
-    let k_deep = omega * omega / g;
-    if depth.is_infinite() {
-        return k_deep;
-    }
-    let x = k_deep * depth;
-    if x > 40.0 {
-        // tanh(40) = 1 to 35 digits.
-        return k_deep;
-    }
-    let mut lo = x.max(libm::sqrt(x));
-    let mut hi = x / libm::tanh(lo);
-    let mut y = x * libm::pow(-libm::expm1(-libm::pow(x, 1.25)), -0.4);
-    if !(y > lo && y < hi) {
-        y = 0.5 * (lo + hi);
-    }
-    for _ in 0..100 {
-        let t = libm::tanh(y);
-        let f = y * t - x;
-        if f > 0.0 {
-            hi = y;
-        } else {
-            lo = y;
-        }
-        let df = t + y * (1.0 - t * t);
-        let mut next = y - f / df;
-        if !(next > lo && next < hi) {
-            next = 0.5 * (lo + hi);
-        }
-        let step = (next - y).abs();
-        y = next;
-        if step <= 4.0 * f64::EPSILON * y || hi - lo <= 4.0 * f64::EPSILON * y {
-            break;
-        }
-    }
-    y / depth
+    Ok(water.wavenumber(omega))
 }
 
 fn validate_water(water: &Water) -> Result<()> {
@@ -878,12 +836,12 @@ impl WaveField {
         validate_water(water)?;
         finite("ship.speed", speed_m_s)?;
         non_negative("wave.rampTime", ramp_time_s)?;
-        let (g, depth) = (water.gravity_m_s2, water.depth_m);
+        let depth = water.depth_m;
         let components: Vec<WaveComponent> = sea
             .raw_components()
             .into_iter()
             .map(|(omega, amplitude, heading, phase)| {
-                let k = wavenumber_unchecked(omega, g, depth);
+                let k = water.wavenumber(omega);
                 WaveComponent {
                     amplitude_m: amplitude,
                     omega_rad_s: omega,
