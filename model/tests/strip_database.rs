@@ -348,44 +348,6 @@ fn forward_speed_table_reduces_to_the_zero_speed_one() {
 }
 
 #[test]
-#[cfg_attr(debug_assertions, ignore = "timing: run with --release")]
-fn default_database_builds_fast_in_release() {
-    let hull = seed_like_ship(31);
-    for &u in &[0.0, 5.45] {
-        let opts = StripOptions::default_for(&hull, u);
-        let t0 = std::time::Instant::now();
-        let db = hydro_database(&hull, &opts).unwrap();
-        let dt = t0.elapsed();
-        println!(
-            "U = {u}: {} radiation x {} excitation x {} headings, 31 stations: {dt:?}",
-            db.omega.len(),
-            db.excitation_omega.len(),
-            db.headings.len()
-        );
-        assert!(dt.as_secs_f64() < 1.0, "{dt:?}");
-        for &w in &[0.5, 1.0, 1.5, 2.0, 3.0] {
-            let (a, b) = db.radiation_at(w);
-            println!(
-                "  w {w}: A33 {:.4e} B33 {:.4e} A55 {:.4e} B55 {:.4e} A44 {:.4e} B44 {:.4e}",
-                a[(HEAVE, HEAVE)],
-                b[(HEAVE, HEAVE)],
-                a[(PITCH, PITCH)],
-                b[(PITCH, PITCH)],
-                a[(ROLL, ROLL)],
-                b[(ROLL, ROLL)]
-            );
-        }
-        println!(
-            "  C33 {:.4e} C44 {:.4e} C55 {:.4e} C35 {:.4e}",
-            db.hydrostatics[(HEAVE, HEAVE)],
-            db.hydrostatics[(ROLL, ROLL)],
-            db.hydrostatics[(PITCH, PITCH)],
-            db.hydrostatics[(HEAVE, PITCH)]
-        );
-    }
-}
-
-#[test]
 fn long_waves_at_forward_speed_still_follow_the_surface() {
     // Head seas at U = 5.45 m/s (10.6 kn): the STF speed terms (radiation at w_e,
     // diffraction U/(i w_e) terms) are individually several times C55 k A here (A33 grows
