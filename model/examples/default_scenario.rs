@@ -38,6 +38,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         println!("    {name:<14} {v:>12.3} {seed:>9.3}");
     }
 
+    let out = std::path::Path::new("target/default_scenario");
+    std::fs::create_dir_all(out)?;
+    std::fs::write(out.join("hull_offsets.txt"), hull.offset_table(12)?)?;
+    std::fs::write(out.join("hull_sections.csv"), hull.section_table_csv())?;
+    let mesh = foilhull_model::mesh::hull_half_mesh(&hull, 10, 3)?;
+    std::fs::write(
+        out.join("hull.gdf"),
+        foilhull_model::mesh::write_gdf(&mesh, 1.0, water.gravity_m_s2)?,
+    )?;
+    println!(
+        "  wrote {0}/hull_offsets.txt, hull_sections.csv, hull.gdf ({1} panels, half hull)",
+        out.display(),
+        mesh.panel_count()
+    );
+
     let t0 = Instant::now();
     let db = hydro_database(&hull, &StripOptions::default_for(&hull, speed))?;
     let t_strip = t0.elapsed();
@@ -60,6 +75,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
     }
 
+    let mut csv =
+        String::from("lambda_over_L,omega_rad_s,omega_e_rad_s,heave_m_per_m,pitch_over_kA\n");
     println!("  RAOs in head seas (beta = 180 deg):");
     println!("    lambda/L   w (rad/s)  w_e (rad/s)  heave/A   pitch/(kA)");
     for n in 0..8 {
@@ -94,6 +111,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut sum2 = [0.0; 4];
     let mut n = 0usize;
     let mut eta2 = 0.0;
+    let mut series = String::from("t_s,wave_elevation_m,sway_m,heave_m,roll_rad,pitch_rad\n");
     while ship.time_s() < duration - 1e-9 {
         ship.advance(dt)?;
         if ship.time_s() > 100.0 {
@@ -102,6 +120,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 sum2[k] += x[k] * x[k];
             }
             eta2 += ship.wave_elevation(0.0, 0.0).powi(2);
+            series.push_str(&format!(
+                "{},{},{},{},{},{}\n",
+                ship.time_s(),
+                ship.wave_elevation(0.0, 0.0),
+                x[0],
+                x[1],
+                x[2],
+                x[3]
+            ));
             n += 1;
         }
     }
@@ -123,5 +150,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             if k == 3 { "deg" } else { "m" }
         );
     }
+    std::fs::write(out.join("time_series.csv"), series)?;
+    println!(
+        "  wrote {}/rao_head_seas.csv and time_series.csv",
+        out.display()
+    );
     Ok(())
 }
