@@ -90,7 +90,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             r.motion[1].norm(),
             r.motion[3].norm() / k
         );
+        let (heave, pitch) = (r.motion[1].norm(), r.motion[3].norm() / k);
+        csv.push_str(&format!(
+            "{lol},{w},{},{heave},{pitch}\n",
+            r.omega_encounter
+        ));
     }
+    std::fs::write(out.join("rao_head_seas.csv"), csv)?;
 
     let spectrum = Spectrum::Bretschneider {
         hs_m: 5.0,
