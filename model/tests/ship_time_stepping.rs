@@ -1,0 +1,63 @@
+//! Time stepping of the ship: any communication step gives the same trajectory as a fine
+//! reference (exact sub-stepping, 4th-order RK4), and the same seed gives a bit-identical
+//! simulation.
+
+mod common;
+
+use common::*;
+use foilhull_model::radiation::RadiationModel;
+use foilhull_model::ship::{Ship, ShipDefinition, TimeDomainOptions};
+use foilhull_model::waves::{SeaState, Spectrum, WaveField};
+
+fn run(def: &ShipDefinition, model: &RadiationModel, step: f64, until: f64, seed: u64) -> Vec<f64> {
+    let sea = SeaState::LongCrested {
+        spectrum: Spectrum::Bretschneider {
+            hs_m: 5.0,
+            tp_s: 11.0,
+        },
+        heading_rad: 150f64.to_radians(),
+        components: 200,
+        seed,
+    };
+    let waves = WaveField::new(&sea, &def.water, def.speed_m_s, 10.0).unwrap();
+    let mut ship = Ship::new(def, model, waves, TimeDomainOptions::default()).unwrap();
+    while ship.time_s() < until - 1e-9 {
+        ship.advance(step.min(until - ship.time_s())).unwrap();
+    }
+    assert!((ship.time_s() - until).abs() < 1e-9);
+    [ship.displacement(), ship.velocity()].concat()
+}
+
+#[test]
+fn communication_step_does_not_change_the_trajectory() {
+    let def = default_ship(SEED_SPEED_M_S);
+    let model = fitted(&def);
+    let until = 60.0;
+    let reference = run(&def, &model, 0.002, until, 3);
+    for step in [0.007, 0.05, 0.3, 1.0, 10.0] {
+        let x = run(&def, &model, step, until, 3);
+        let worst = x
+            .iter()
+            .zip(&reference)
+            .map(|(a, b)| (a - b).abs() / b.abs().max(1e-3))
+            .fold(0.0f64, f64::max);
+        println!(
+            "step {step:6} s: worst relative deviation from the 0.002 s reference {worst:.2e}"
+        );
+        assert!(worst < 1e-5, "step {step}: {worst}");
+    }
+}
+
+#[test]
+fn same_seed_gives_a_bit_identical_simulation() {
+    let def = default_ship(SEED_SPEED_M_S);
+    let model = fitted(&def);
+    let a = run(&def, &model, 0.05, 30.0, 11);
+    let b = run(&def, &model, 0.05, 30.0, 11);
+    let c = run(&def, &model, 0.05, 30.0, 12);
+    assert_eq!(
+        a.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+        b.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+    );
+    assert_ne!(a, c);
+}
