@@ -3,20 +3,21 @@
 
 Two commands, from the repository root (Capytaine 3.x in a Python venv):
 
-    D=model/tests/data/wamit/ship_like
-    cargo run -p foilhull-model --example export_mesh -- $D/ship_like.gdf
-    /work/capy-venv/bin/python model/scripts/capytaine_database.py $D/ship_like.gdf $D/ship
+    D=model/tests/data/wamit/default_ship
+    cargo run --release -p foilhull-model --example export_mesh -- $D/default_ship.gdf 10 3
+    /work/capy-venv/bin/python model/scripts/capytaine_database.py $D/default_ship.gdf $D/ship
 
-The first writes the panel mesh (port half, ISY = 1; 10 panels per half contour, 3 per station
-interval: 600 half / 1200 full) and ``$D/ship_like.mass.txt`` (mass and centre of gravity); the
-second (about 15 s on 2 cores) writes ``ship.1`` (added mass and damping, incl. PER = 0 for
+The first writes the panel mesh of ``Hull::default_ship()`` (port half, ISY = 1; 10 panels per
+half contour, 3 per station interval of the 41 stations: 1200 half / 2400 full, plus a lid of
+448 / 896) and ``$D/default_ship.mass.txt`` (mass and centre of gravity); the second (about
+60 s on 2 cores for the 26 frequencies and 13 headings of the defaults) writes ``ship.1`` (added mass and damping, incl. PER = 0 for
 infinite frequency), ``ship.3`` (total excitation), ``ship.hst`` (hydrostatics) and
 ``ship.info.txt`` (settings, timings) that ``foilhull_model::wamit::read_database`` reads.
 
 What the script does
   * Loads the GDF (a half mesh with ISY = 1 becomes a Capytaine ReflectionSymmetricMesh, about
     twice as fast) and the sidecar ``key = value`` file (mass_kg, xg_m, yg_m, zg_m).
-  * Adds an interior lid on the waterplane (``generate_lid`` at ``lowest_lid_position`` of the
+  * Adds an interior lid (``generate_lid`` at ``lowest_lid_position`` of the
     highest frequency) to remove irregular frequencies.
   * Rigid-body dofs with rotation centre = centre of gravity: every matrix, the hydrostatics
     included, is about G, as ``HydroDatabase`` expects.
@@ -46,8 +47,12 @@ import xarray as xr
 
 import capytaine as cpt
 
-DEFAULT_OMEGAS = "0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.1,1.2,1.3,1.4,1.5,1.6,1.8,2.0,2.2,2.4,2.7,3.0"
-DEFAULT_HEADINGS = "0,30,60,90,120,150,180"
+# 0.1 rad/s for the long-wave limits; 0.55..1.6 rad/s is lambda/L = 4..0.5 for L = 50 m.
+DEFAULT_OMEGAS = (
+    "0.1,0.2,0.3,0.4,0.5,0.55,0.6,0.65,0.7,0.75,0.8,0.9,1.0,1.1,1.2,1.3,1.4,1.5,1.6,"
+    "1.8,2.0,2.2,2.4,2.6,2.8,3.0"
+)
+DEFAULT_HEADINGS = "0,15,30,45,60,75,90,105,120,135,150,165,180"
 
 
 def parse_list(text):

@@ -1,8 +1,11 @@
-//! The Capytaine database of the temporary ship-like hull (tests/data/wamit/ship_like, made by
-//! `examples/export_mesh.rs` + `scripts/capytaine_database.py`): physical checks of what the
-//! reader produces, including the e^{+i w t} phase convention.
+//! The Capytaine database of the default ship (`Hull::default_ship()`,
+//! tests/data/wamit/default_ship, made by `examples/export_mesh.rs` (10 panels per half
+//! contour, 3 per station interval: 1200 half / 2400 full panels) +
+//! `scripts/capytaine_database.py` with its defaults): physical checks of what the reader
+//! produces, including the e^{+i w t} phase convention.
 
 use foilhull_model::dof::{HEAVE, PITCH, ROLL, SWAY};
+use foilhull_model::hull::{trapezoid, Hull};
 use foilhull_model::hydrodynamics::HydroDatabase;
 use foilhull_model::lewis::LewisForm;
 use foilhull_model::mesh::parse_gdf;
@@ -12,7 +15,7 @@ use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
 fn fixture_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/wamit/ship_like")
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/wamit/default_ship")
 }
 
 fn database() -> HydroDatabase {
@@ -33,13 +36,13 @@ fn heading_index(db: &HydroDatabase, deg: f64) -> usize {
 #[test]
 fn fixture_parses_with_the_script_defaults() {
     let db = database();
-    assert_eq!(db.omega.len(), 22);
-    assert!((db.omega[0] - 0.1).abs() < 1e-6 && (db.omega[21] - 3.0).abs() < 1e-5);
-    assert_eq!(db.excitation_omega.len(), 22);
-    // 0, 30, ..., 180 given; 210 .. 330 mirrored.
-    assert_eq!(db.headings.len(), 12);
+    assert_eq!(db.omega.len(), 26);
+    assert!((db.omega[0] - 0.1).abs() < 1e-6 && (db.omega[25] - 3.0).abs() < 1e-5);
+    assert_eq!(db.excitation_omega.len(), 26);
+    // 0, 15, ..., 180 given; 195 .. 345 mirrored.
+    assert_eq!(db.headings.len(), 24);
     for (k, h) in db.headings.iter().enumerate() {
-        assert!((h.to_degrees() - 30.0 * k as f64).abs() < 1e-9);
+        assert!((h.to_degrees() - 15.0 * k as f64).abs() < 1e-9);
     }
 }
 
@@ -51,13 +54,14 @@ fn damping_diagonal_is_positive_and_added_mass_symmetric() {
             assert!(b[(j, j)] >= 0.0, "B{j}{j}({w}) = {}", b[(j, j)]);
         }
         assert!(b[(HEAVE, HEAVE)] > 0.0 && b[(PITCH, PITCH)] > 0.0);
-        // BEM discretisation breaks the symmetry slightly: measured worst 0.42 % of
-        // sqrt(A_ii A_jj) (heave-pitch at 3 rad/s) without surge; the surge couplings (surge
-        // added mass is 0.3 % of the mass and least resolved) reach 1.6 % at 3 rad/s.
+        // BEM discretisation breaks the symmetry slightly: measured worst 0.89 % of
+        // sqrt(A_ii A_jj) (sway-roll at 3 rad/s) without surge; the surge couplings (surge
+        // added mass is small and least resolved at the pointed ends) reach 3.0 % (surge-heave
+        // at 3 rad/s).
         for i in 0..6 {
             for j in 0..i {
                 let scale = (a[(i, i)].abs() * a[(j, j)].abs()).sqrt();
-                let tolerance = if j == 0 { 0.02 } else { 0.01 };
+                let tolerance = if j == 0 { 0.04 } else { 0.01 };
                 assert!(
                     (a[(i, j)] - a[(j, i)]).abs() <= tolerance * scale,
                     "A{i}{j} = {} vs A{j}{i} = {} at w = {w}",
@@ -75,20 +79,18 @@ fn infinite_frequency_heave_added_mass_is_below_the_strip_theory_sum() {
     // effects, which only lower the 3D value; for L/B = 7.5 the 3D reduction is ~10 %.
     let db = database();
     let rho = Water::default().density_kg_m3;
-    let (l, b, t, n) = (50.0, 6.7, 2.8, 201);
-    let dx = l / (n - 1) as f64;
-    let strip: f64 = (0..n)
-        .map(|i| {
-            let xi = -1.0 + 2.0 * i as f64 / (n - 1) as f64;
-            let beam = b * (1.0 - xi * xi);
-            let weight = if i == 0 || i == n - 1 { 0.5 } else { 1.0 };
-            LewisForm::new_clamped(beam, t, 0.8 * (1.0 - 0.0532 * xi))
+    let hull = Hull::default_ship().unwrap();
+    let x: Vec<f64> = hull.sections.iter().map(|s| s.x_m).collect();
+    let a33: Vec<f64> = hull
+        .sections
+        .iter()
+        .map(|s| {
+            LewisForm::new_clamped(s.beam_m, s.draft_m, s.area_coefficient)
                 .map(|f| f.heave_added_mass_infinite(rho))
                 .unwrap_or(0.0)
-                * weight
-                * dx
         })
-        .sum();
+        .collect();
+    let strip = trapezoid(&x, &a33);
     let a_inf = db.added_mass_infinite[(HEAVE, HEAVE)];
     println!(
         "A33_inf = {a_inf:.4e}, strip theory {strip:.4e}, ratio {:.3}",
@@ -100,8 +102,8 @@ fn infinite_frequency_heave_added_mass_is_below_the_strip_theory_sum() {
 #[test]
 fn hydrostatic_heave_stiffness_is_rho_g_awl_of_the_mesh() {
     let db = database();
-    let path = fixture_dir().join("ship_like.gdf");
-    let mesh = parse_gdf(&std::fs::read_to_string(&path).unwrap(), "ship_like.gdf").unwrap();
+    let path = fixture_dir().join("default_ship.gdf");
+    let mesh = parse_gdf(&std::fs::read_to_string(&path).unwrap(), "default_ship.gdf").unwrap();
     let water = Water::default();
     let c33 = water.density_kg_m3 * water.gravity_m_s2 * mesh.waterplane_area();
     let got = db.hydrostatics[(HEAVE, HEAVE)];
@@ -125,7 +127,7 @@ fn long_waves_give_the_hydrostatic_force_with_zero_phase() {
         assert!((x3.norm() - c33).abs() < 0.03 * c33, "|X3| = {}", x3.norm());
         assert!(x3.arg().abs() < 3f64.to_radians(), "phase {}", x3.arg());
         // The body follows the wave: X3 ~ C33 - w^2 (m + A33) + i w B33 (e^{+i w t}).
-        let mass = 512.5e3;
+        let mass = Hull::default_ship().unwrap().mass.mass_kg;
         let expected = c33 - w * w * (mass + a0[(HEAVE, HEAVE)]);
         assert!((x3.re - expected).abs() < 0.01 * c33);
         println!(
@@ -133,14 +135,24 @@ fn long_waves_give_the_hydrostatic_force_with_zero_phase() {
             x3.im,
             w * b0[(HEAVE, HEAVE)]
         );
-        assert!(x3.im > 0.0, "e^{{+i w t}}: Im X3 must be +w B33 > 0");
     }
     // The damping term i w B33 is exact in beam seas and on average over head and following
-    // seas (the odd-in-cos(beta) pitch coupling cancels); with e^{-i w t} it would be -i w B33.
+    // seas (the odd-in-cos(beta) part cancels); with e^{-i w t} it would be -i w B33.
     let iwb = w * b0[(HEAVE, HEAVE)];
     let im = |deg: f64| db.excitation[heading_index(&db, deg)][0][HEAVE].im;
+    assert!(im(90.0) > 0.0, "e^{{+i w t}}: Im X3 must be +w B33 > 0");
     assert!((im(90.0) / iwb - 1.0).abs() < 0.01, "{} vs {iwb}", im(90.0));
     assert!((0.5 * (im(0.0) + im(180.0)) / iwb - 1.0).abs() < 0.01);
+    // The odd part is the Froude-Krylov lever of the waterplane: rho g int b e^{-i k x cos b}
+    // dx ~ C33 (1 - i k cos(beta) LCF), so (Im X3(0) - Im X3(180)) / 2 = -k C33 LCF (> 0 with
+    // the default ship's LCF = -1.15 m; e^{-i w t} would flip it). LCF of the mesh from
+    // C35 = -C33 (LCF - xG). Measured ratio 1.035: the rest is the 3D diffraction force of
+    // order w^2 k int x a33 dx, which this estimate leaves out.
+    let k = w * w / Water::default().gravity_m_s2;
+    let lcf = -db.hydrostatics[(HEAVE, PITCH)] / c33 + Hull::default_ship().unwrap().mass.xg_m;
+    let odd = 0.5 * (im(0.0) - im(180.0));
+    println!("odd Im X3 = {odd:.4e}, -k C33 LCF = {:.4e}", -k * c33 * lcf);
+    assert!((odd / (-k * c33 * lcf) - 1.0).abs() < 0.05);
 }
 
 #[test]
@@ -170,15 +182,15 @@ fn long_head_waves_pitch_the_bow_up_on_the_rising_slope() {
 #[test]
 fn haskind_relation_links_damping_and_excitation() {
     // Deep water: B_jj = w^3 / (4 pi rho g^3) int_0^{2 pi} |X_j|^2 d beta (notes section 3),
-    // periodic trapezoid over the 12 (mirrored) headings. Measured: within 2.5 % up to
-    // 1.5 rad/s; at 1.6 rad/s (kL = 13) the 30 deg heading step gives 7 % on pitch, so the
-    // check stops at 1.5 rad/s.
+    // periodic trapezoid over the 24 (mirrored) headings. Measured: within 2.9 % up to
+    // 2.2 rad/s (worst: pitch at 2.2 rad/s); at 2.4 rad/s (kL = 29) the 15 deg heading step
+    // gives 13 % on heave, so the check stops at 2.2 rad/s.
     let db = database();
     let water = Water::default();
     let (rho, g) = (water.density_kg_m3, water.gravity_m_s2);
     let dbeta = 2.0 * PI / db.headings.len() as f64;
     for (f, &w) in db.excitation_omega.iter().enumerate() {
-        if !(0.3..=1.5).contains(&w) {
+        if !(0.3..=2.2).contains(&w) {
             continue;
         }
         let (_, b) = db.radiation_at(w);
