@@ -21,9 +21,31 @@ use foilhull_model::strip::{hydro_database, StripOptions};
 use foilhull_model::wamit::read_database;
 use foilhull_model::water::Water;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 const ROLL_DAMPING_RATIO: f64 = 0.04;
+
+const SUMMARY: &str = "
+Where they differ and why (L = 50 m, L/B = 7.5; tested in tests/capytaine_vs_strip.rs):
+* Hydrostatics agree (C33 0.02 %, C55 0.2 %, C44 0.6 %): same hull, panels vs sections.
+* Heave/pitch RAOs in head seas agree within 5.2 % for lambda/L 1-4 and tend to 1 for long
+  waves in both (Capytaine's long-wave pitch RAO is 1.04): the motions there are governed by
+  hydrostatics and Froude-Krylov forces, which both compute alike. Below lambda/L = 1 the
+  responses are small and pass through cancellations, so relative errors lose meaning.
+* A33, A55: strip theory misses the 3D hump of added mass near kL ~ 3-6 (A33 -29 % at
+  0.7 rad/s, A55 -43 % at 1 rad/s: pitch is dominated by the ends); at high frequency the 3D
+  end effects lower A_inf (A33_inf +7 %, A55_inf +16 % in strip theory).
+* B33, B55 at low frequency (w sqrt(L/g) < 2): strip theory's damping is several times too
+  large (B33 x5 at 0.3 rad/s): each 2D section radiates as if alone, while the waves of a
+  slender body cancel in 3D. This also tilts strip theory's long-wave pitch excitation.
+* Head-sea excitation: strip |X3|, |X5| are 15-22 % high as lambda approaches L (no 3D
+  diffraction at the ends). Beam seas: |X2|, |X4| within 5 % (2D flow is the right model).
+* Roll: same viscous damping (zeta = 0.04) in both; natural frequencies within 0.3 %; the
+  peak is 7 % lower in strip theory, whose wave damping B44 is ~9 % higher at resonance.
+* BEM resolution: 640 / 1200 / 2240 half panels agree within 0.8 % in A33, B33, A55, B55 up
+  to 2 rad/s; at 3 rad/s (lambda = 6.9 m) the 1200-panel fixture still differs from the
+  2240-panel mesh by 6-7 % in heave. The waterplane lid removes irregular frequencies (the
+  first one of the open hull is near 2.3 rad/s).";
 const HEAD: f64 = PI;
 const BEAM: f64 = FRAC_PI_2;
 
@@ -46,7 +68,7 @@ struct Pair {
     capy: ShipDefinition,
 }
 
-fn ships(prefix: &PathBuf) -> Result<Pair, Box<dyn std::error::Error>> {
+fn ships(prefix: &Path) -> Result<Pair, Box<dyn std::error::Error>> {
     let water = Water::default();
     let hull = Hull::default_ship()?;
     let strip_db = hydro_database(&hull, &StripOptions::default_for(&hull, 0.0))?;
@@ -258,12 +280,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .omega
         .iter()
         .copied()
-        .filter(|&w| w >= pair.strip.database.omega[0] - 1e-9 && w <= 3.0 + 1e-9)
+        .filter(|&w| w >= pair.strip.database.omega[0] - 1e-6 && w <= 3.0 + 1e-6)
         .collect();
     print_hydrostatics(&pair);
     print_radiation(&pair, &omegas, length, g);
-    let exc: Vec<f64> = pair.capy.database.excitation_omega.clone();
+    let exc: Vec<f64> = pair
+        .capy
+        .database
+        .excitation_omega
+        .iter()
+        .copied()
+        .filter(|&w| w >= pair.strip.database.omega[0] - 1e-6)
+        .collect();
     print_excitation(&pair, &exc);
     print_raos(&pair, &exc, length, g)?;
+    println!("{SUMMARY}");
     Ok(())
 }

@@ -204,7 +204,8 @@ fn head_sea_heave_and_pitch_raos_agree_for_waves_longer_than_the_ship() {
 #[test]
 fn heave_added_mass_and_damping_agree_within_strip_theory_accuracy_in_the_mid_band() {
     // w 0.9-2.8 rad/s (w sqrt(L/g) = 2.0-6.3). Measured worst: A33 23.1 % (0.9 rad/s; the 3D
-    // hump of A33 near kL ~ 4 that strip theory misses), B33 7.6 % (2.8 rad/s).
+    // hump of A33 near kL ~ 4 that strip theory misses), B33 7.6 % (2.8 rad/s, where the
+    // fixture mesh itself is still ~7 % from a 2240-panel mesh: see compare_capytaine).
     let omegas = band(0.9, 2.8);
     let a33 = worst(&omegas, a(HEAVE));
     let b33 = worst(&omegas, b(HEAVE));
