@@ -45,8 +45,7 @@ Where they differ and why (L = 50 m, L/B = 7.5; tested in tests/capytaine_vs_str
 * BEM resolution: 640 / 1200 / 2240 half panels agree within 0.8 % in A33, B33, A55, B55 up
   to 2 rad/s; at 3 rad/s (lambda = 6.9 m) the 1200-panel fixture still differs from the
   2240-panel mesh by 6-7 % in heave. The interior lid (z = -1.09 m) removes irregular
-  frequencies (the
-  first one of the open hull is near 2.3 rad/s).";
+  frequencies (the first one of the open hull is near 2.3 rad/s).";
 const HEAD: f64 = PI;
 const BEAM: f64 = FRAC_PI_2;
 
