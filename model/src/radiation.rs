@@ -96,9 +96,9 @@ pub struct RadiationFitOptions {
 impl Default for RadiationFitOptions {
     fn default() -> Self {
         RadiationFitOptions {
-            max_order: 10,
+            max_order: 12,
             min_order: 2,
-            r2_target: 0.99,
+            r2_target: 0.999,
             omega_min: None,
             omega_max: None,
             sk_iterations: 15,
@@ -929,60 +929,116 @@ fn physical_realization(
     KernelRealization::from_blocks(phys, c.iter().map(|v| v * scale).collect())
 }
 
+#[derive(Clone)]
 struct PairFit {
     kernel: KernelRealization,
     r2_a: f64,
     r2_b: f64,
 }
 
-/// Raise the order until both R^2 reach the target; keep the best fit otherwise.
-fn fit_pair(
-    omega: &[f64],
-    a: &[f64],
-    b: &[f64],
+impl PairFit {
+    fn worst_r2(&self) -> f64 {
+        self.r2_a.min(self.r2_b)
+    }
+}
+
+/// The order search of one pair: fits by order, computed on demand and kept.
+struct PairSearch {
+    data: PairData,
+    omega: Vec<f64>,
+    a: Vec<f64>,
+    b: Vec<f64>,
     a_inf: f64,
-    w_ref: f64,
-    options: &RadiationFitOptions,
-) -> Result<Option<PairFit>> {
-    let Some(data) = PairData::new(omega, a, b, a_inf, w_ref) else {
-        return Ok(None);
-    };
-    // 2M real equations for 2n - 1 unknowns.
-    let max_order = options.max_order.min(omega.len().saturating_sub(1));
-    let mut best: Option<PairFit> = None;
-    for n in options.min_order..=max_order {
-        let Some(q) = sk_denominator(&data, n, options.sk_iterations) else {
-            continue;
+    min_order: usize,
+    max_order: usize,
+    sk_iterations: usize,
+    /// fits[n - min_order]: None = not tried yet, Some(None) = no usable fit at that order.
+    fits: Vec<Option<Option<PairFit>>>,
+}
+
+impl PairSearch {
+    fn new(
+        omega: &[f64],
+        a: &[f64],
+        b: &[f64],
+        a_inf: f64,
+        w_ref: f64,
+        options: &RadiationFitOptions,
+    ) -> Option<Self> {
+        let data = PairData::new(omega, a, b, a_inf, w_ref)?;
+        // 2M real equations for 2n - 1 unknowns.
+        let max_order = options
+            .max_order
+            .min(omega.len().saturating_sub(1))
+            .max(options.min_order);
+        Some(PairSearch {
+            data,
+            omega: omega.to_vec(),
+            a: a.to_vec(),
+            b: b.to_vec(),
+            a_inf,
+            min_order: options.min_order,
+            max_order,
+            sk_iterations: options.sk_iterations,
+            fits: vec![None; max_order + 1 - options.min_order],
+        })
+    }
+
+    /// The fit of order n (None if SK, the poles or the residues fail, or R^2 is not finite).
+    fn fit_order(&mut self, n: usize) -> Result<Option<&PairFit>> {
+        let slot = n - self.min_order;
+        if self.fits[slot].is_none() {
+            let fit = self.compute(n)?;
+            self.fits[slot] = Some(fit);
+        }
+        Ok(self.fits[slot].as_ref().and_then(|f| f.as_ref()))
+    }
+
+    fn compute(&self, n: usize) -> Result<Option<PairFit>> {
+        let Some(q) = sk_denominator(&self.data, n, self.sk_iterations) else {
+            return Ok(None);
         };
         let Some(blocks) = stable_blocks(&q) else {
-            continue;
+            return Ok(None);
         };
-        let Some(c) = fit_residues(&data, &blocks) else {
-            continue;
+        let Some(c) = fit_residues(&self.data, &blocks) else {
+            return Ok(None);
         };
-        let kernel = physical_realization(&data, &blocks, &c)?;
-        let (r2_a, r2_b) = pair_r2(&kernel, omega, a, b, a_inf);
+        let kernel = physical_realization(&self.data, &blocks, &c)?;
+        let (r2_a, r2_b) = pair_r2(&kernel, &self.omega, &self.a, &self.b, self.a_inf);
         if !(r2_a.is_finite() && r2_b.is_finite()) {
-            continue;
+            return Ok(None);
         }
-        let better = match &best {
-            None => true,
-            Some(f) => r2_a.min(r2_b) > f.r2_a.min(f.r2_b),
-        };
-        let done = r2_a >= options.r2_target && r2_b >= options.r2_target;
-        if better || done {
-            best = Some(PairFit { kernel, r2_a, r2_b });
-        }
-        if done {
-            break;
-        }
+        Ok(Some(PairFit { kernel, r2_a, r2_b }))
     }
-    match best {
-        Some(fit) => Ok(Some(fit)),
-        None => Err(ModelError::Numerical {
-            what: "radiation fit".into(),
-            reason: "no order gave a finite fit".into(),
-        }),
+
+    /// The lowest order >= `from` whose fit reaches `target` in both R^2: (order, true). If
+    /// none does, the best fit over all orders (highest worse-of-two R^2): (order, false).
+    fn select(&mut self, from: usize, target: f64) -> Result<Option<(usize, bool)>> {
+        for n in from.max(self.min_order)..=self.max_order {
+            if let Some(f) = self.fit_order(n)? {
+                if f.r2_a >= target && f.r2_b >= target {
+                    return Ok(Some((n, true)));
+                }
+            }
+        }
+        let mut best: Option<(usize, f64)> = None;
+        for n in self.min_order..=self.max_order {
+            if let Some(f) = self.fit_order(n)? {
+                let r = f.worst_r2();
+                if best.is_none_or(|(_, b)| r > b) {
+                    best = Some((n, r));
+                }
+            }
+        }
+        Ok(best.map(|(n, _)| (n, false)))
+    }
+
+    fn fit(&self, n: usize) -> Option<&PairFit> {
+        self.fits
+            .get(n.checked_sub(self.min_order)?)?
+            .as_ref()?
+            .as_ref()
     }
 }
 
@@ -1001,6 +1057,13 @@ pub struct PairQuality {
     pub r2_added_mass: f64,
     /// R^2 of the reconstructed B_ij(w) on the band.
     pub r2_damping: f64,
+    /// R^2 of A_ij(w) of the selected order before the passivity enforcement.
+    pub r2_added_mass_before_enforcement: f64,
+    /// R^2 of B_ij(w) of the selected order before the passivity enforcement.
+    pub r2_damping_before_enforcement: f64,
+    /// Both final R^2 (after enforcement) reach the target. When no order up to `max_order`
+    /// does, the pair keeps its best order and this is false.
+    pub target_met: bool,
     /// Peak |K_ij(jw)| on the band relative to sqrt(peak|K_ii| peak|K_jj|).
     pub relative_magnitude: f64,
     /// The fit is shared with (j, i) (symmetric data).
@@ -1029,6 +1092,10 @@ pub struct PassivityReport {
 #[derive(Debug, Clone, PartialEq)]
 pub struct FitQuality {
     pub pairs: Vec<PairQuality>,
+    /// The R^2 target of the fit.
+    pub r2_target: f64,
+    /// Every fitted pair met the target (see [`PairQuality::target_met`]).
+    pub targets_met: bool,
     pub passivity: PassivityReport,
     /// Fitted band (rad/s).
     pub band: (f64, f64),
@@ -1117,16 +1184,21 @@ impl RadiationModel {
             self.dofs,
             self.n_states()
         );
-        let _ = writeln!(s, " pair    order   R2(A)     R2(B)     |K|rel");
+        let _ = writeln!(
+            s,
+            " pair    order   R2(A)     R2(B)     before enforcement    |K|rel"
+        );
         for p in &q.pairs {
             let _ = writeln!(
                 s,
-                " ({},{})   {:>3}   {:.6}  {:.6}  {:.2e}{}",
+                " ({},{})   {:>3}   {:.6}  {:.6}  ({:.6}  {:.6})  {:.2e}{}{}",
                 self.dofs[p.i],
                 self.dofs[p.j],
                 p.order,
                 p.r2_added_mass,
                 p.r2_damping,
+                p.r2_added_mass_before_enforcement,
+                p.r2_damping_before_enforcement,
                 p.relative_magnitude,
                 if p.order == 0 {
                     "  negligible"
@@ -1134,9 +1206,23 @@ impl RadiationModel {
                     "  (= transpose)"
                 } else {
                     ""
-                }
+                },
+                if p.target_met { "" } else { "  TARGET NOT MET" }
             );
         }
+        let _ = writeln!(
+            s,
+            "R^2 target {}: {}",
+            q.r2_target,
+            if q.targets_met {
+                "met by every pair".to_string()
+            } else {
+                format!(
+                    "NOT met by {} pair(s), best order kept",
+                    q.pairs.iter().filter(|p| !p.target_met).count()
+                )
+            }
+        );
         let pr = &q.passivity;
         let _ = writeln!(
             s,
@@ -1214,9 +1300,39 @@ impl PassivityScan {
     }
 }
 
-/// Unique fitted kernels and the (i, j) -> unique index map.
+/// The fit metric of one kernel: its band frequencies and the row weights of the B and A
+/// errors (1/spread of the data, physical units), so that the sum of squared weighted errors
+/// over M points is M ((1 - R^2(B)) + (1 - R^2(A))); and the peak |K| on the band, the scale
+/// of the response changes that the passivity enforcement keeps small outside the band.
+#[derive(Clone)]
+struct FitMetric {
+    omega: Vec<f64>,
+    weight_b: f64,
+    weight_a: f64,
+    k_scale: f64,
+}
+
+impl FitMetric {
+    fn new(omega: &[f64], a: &[f64], b: &[f64], a_inf: f64) -> Self {
+        let floor = 1e-12 * a.iter().chain(b).map(|v| v.abs()).fold(1e-300, f64::max);
+        let k_scale = omega
+            .iter()
+            .zip(a.iter().zip(b))
+            .map(|(w, (a, b))| Complex64::new(*b, w * (a - a_inf)).norm())
+            .fold(1e-300, f64::max);
+        FitMetric {
+            omega: omega.to_vec(),
+            weight_b: 1.0 / spread(b).max(floor),
+            weight_a: 1.0 / spread(a).max(floor),
+            k_scale,
+        }
+    }
+}
+
+/// Unique fitted kernels, their fit metrics, and the (i, j) -> unique index map.
 struct KernelSet {
     unique: Vec<KernelRealization>,
+    metrics: Vec<FitMetric>,
     map: Vec<Vec<Option<usize>>>,
 }
 
@@ -1231,23 +1347,136 @@ impl KernelSet {
             })
             .collect()
     }
+
+    fn offsets(&self) -> Vec<usize> {
+        self.unique
+            .iter()
+            .scan(0, |acc, k| {
+                let o = *acc;
+                *acc += k.order();
+                Some(o)
+            })
+            .collect()
+    }
+
+    /// Weighted response of the residues (block diagonal over kernels): on the band the rows
+    /// are the fit-error metric, so |M dc|^2 is the change of the R^2 figures; outside it, on
+    /// `outside` (log-spaced), the change of K(jw) relative to the peak |K| on the band.
+    fn response_matrix(&self, outside: &[f64]) -> DMatrix<f64> {
+        let offsets = self.offsets();
+        let nvar: usize = self.unique.iter().map(|k| k.order()).sum();
+        let rows: usize = self
+            .metrics
+            .iter()
+            .map(|m| 2 * (m.omega.len() + outside.len()))
+            .sum();
+        let mut out = DMatrix::zeros(rows, nvar);
+        let mut row = 0;
+        for (u, (k, metric)) in self.unique.iter().zip(&self.metrics).enumerate() {
+            let band_norm = 1.0 / (metric.omega.len() as f64).sqrt();
+            let out_norm = 1.0 / ((outside.len().max(1) as f64).sqrt() * metric.k_scale);
+            let band = metric
+                .omega
+                .iter()
+                .map(|&w| (w, band_norm * metric.weight_b, band_norm * metric.weight_a / w));
+            let rest = outside.iter().map(|&w| (w, out_norm, out_norm));
+            for (w, wr, wi) in band.chain(rest) {
+                let s = Complex64::new(0.0, w);
+                let mut col = offsets[u];
+                for block in &k.blocks {
+                    let phi = block.basis(s);
+                    for p in phi.iter().take(block.size()) {
+                        out[(row, col)] = wr * p.re;
+                        out[(row + 1, col)] = wi * p.im;
+                        col += 1;
+                    }
+                }
+                row += 2;
+            }
+        }
+        out
+    }
+}
+
+/// min |N dc| subject to G dc = d (null-space method): dc = dp + Z z with dp = G^+ d, Z an
+/// orthonormal basis of the null space of G (from the SVD of G padded to square), and z the
+/// least-squares solution of min |N dp + N Z z|.
+fn constrained_min_change(
+    n: &DMatrix<f64>,
+    g: &DMatrix<f64>,
+    d: &DVector<f64>,
+) -> Option<DVector<f64>> {
+    let nvar = g.ncols();
+    if g.nrows() > nvar {
+        return None;
+    }
+    let mut square = DMatrix::zeros(nvar, nvar);
+    square.rows_mut(0, g.nrows()).copy_from(g);
+    let svd = square.svd(true, true);
+    let v_t = svd.v_t.as_ref()?;
+    let smax = svd.singular_values.max();
+    let tol = 1e-12 * smax;
+    let mut dp = DVector::zeros(nvar);
+    let u = svd.u.as_ref()?;
+    let mut dpad = DVector::zeros(nvar);
+    dpad.rows_mut(0, d.len()).copy_from(d);
+    let mut null = Vec::new();
+    for k in 0..nvar {
+        let sv = svd.singular_values[k];
+        let row = v_t.row(k).transpose();
+        if sv > tol {
+            dp += row * (u.column(k).dot(&dpad) / sv);
+        } else {
+            null.push(row);
+        }
+    }
+    if null.is_empty() {
+        return dp.iter().all(|v| v.is_finite()).then_some(dp);
+    }
+    let z_basis = DMatrix::from_columns(&null);
+    let nz = n * &z_basis;
+    let z = least_squares(&nz, &(-(n * &dp)))?;
+    let dc = dp + z_basis * z;
+    dc.iter().all(|v| v.is_finite()).then_some(dc)
 }
 
 /// Residue perturbation towards passivity: at each violating local minimum of lambda_min,
-/// require Re(v^H dK(jw) v) = -1.5 lambda (linearised), keep K_u(0) = 0, minimise the relative
-/// residue change. Returns the number of iterations used.
-fn enforce_passivity(set: &mut KernelSet, grid: &[f64], max_iter: usize) -> Result<usize> {
+/// require Re(v^H dK(jw) v) = -1.5 lambda (linearised), keep K_u(0) = 0, and minimise the
+/// change of the fitted response on the bands in the fit metric (so the R^2 figures move as
+/// little as possible; a small relative-residue term keeps the problem well posed).
+/// Returns the number of iterations used.
+fn enforce_passivity(
+    set: &mut KernelSet,
+    grid: &[f64],
+    band: (f64, f64),
+    max_iter: usize,
+) -> Result<usize> {
     let n = set.map.len();
-    let offsets: Vec<usize> = set
-        .unique
-        .iter()
-        .scan(0, |acc, k| {
-            let o = *acc;
-            *acc += k.order();
-            Some(o)
+    let offsets = set.offsets();
+    let nvar: usize = set.unique.iter().map(|k| k.order()).sum();
+    let outside: Vec<f64> = log_grid(grid[0], grid[grid.len() - 1], 200)
+        .into_iter()
+        .filter(|&w| w < band.0 || w > band.1)
+        .collect();
+    let response = set.response_matrix(&outside);
+    // Column scaling to unit norm, then a 1e-6 Tikhonov row block (full column rank).
+    let col_scale: Vec<f64> = (0..nvar)
+        .map(|c| {
+            let v = response.column(c).norm();
+            if v > 0.0 {
+                1.0 / v
+            } else {
+                1.0
+            }
         })
         .collect();
-    let nvar: usize = set.unique.iter().map(|k| k.order()).sum();
+    let mut metric = DMatrix::zeros(response.nrows() + nvar, nvar);
+    for c in 0..nvar {
+        for r in 0..response.nrows() {
+            metric[(r, c)] = response[(r, c)] * col_scale[c];
+        }
+        metric[(response.nrows() + c, c)] = 1e-6;
+    }
     for iter in 0..max_iter {
         let scan = passivity_scan(&set.expand(), grid)?;
         let tol = PASSIVITY_TOLERANCE * 0.1 * scan.norm;
@@ -1298,30 +1527,18 @@ fn enforce_passivity(set: &mut KernelSet, grid: &[f64], max_iter: usize) -> Resu
                 }
             }
         }
-        // Relative metric: dc = S delta.
-        let mut scale = vec![0.0; nvar];
-        for (u, k) in set.unique.iter().enumerate() {
-            let cmax = k.c.iter().map(|v| v.abs()).fold(0.0, f64::max);
-            for m in 0..k.order() {
-                scale[offsets[u] + m] = k.c[m].abs().max(1e-3 * cmax).max(1e-300);
-            }
+        for (c, s) in col_scale.iter().enumerate() {
+            gmat.column_mut(c).scale_mut(*s);
         }
-        let mut gs = gmat.clone();
-        for (col, s) in scale.iter().enumerate() {
-            gs.column_mut(col).scale_mut(*s);
-        }
-        let svd = gs.svd(true, true);
-        let smax = svd.singular_values.max();
-        let delta = svd
-            .solve(&d, 1e-12 * smax)
-            .map_err(|e| ModelError::Numerical {
+        let delta =
+            constrained_min_change(&metric, &gmat, &d).ok_or_else(|| ModelError::Numerical {
                 what: "passivity enforcement".into(),
-                reason: e.to_string(),
+                reason: "the constrained residue update is singular".into(),
             })?;
         for (u, k) in set.unique.iter_mut().enumerate() {
             for m in 0..k.order() {
                 let idx = offsets[u] + m;
-                k.c[m] += scale[idx] * delta[idx];
+                k.c[m] += col_scale[idx] * delta[idx];
             }
         }
     }
@@ -1354,6 +1571,35 @@ fn fitted_band(omega: &[f64], options: &RadiationFitOptions) -> Result<(f64, f64
     Ok((omega[idx[0]], omega[idx[idx.len() - 1]], idx))
 }
 
+/// One round of the order search: the selected orders, the kernels after the passivity
+/// enforcement, the worst relative eigenvalue before and after it, and the final R^2.
+struct EnforcedRound {
+    set: KernelSet,
+    chosen: Vec<usize>,
+    before: (f64, f64),
+    after: (f64, f64),
+    iterations: usize,
+    after_r2: Vec<(f64, f64)>,
+}
+
+impl EnforcedRound {
+    /// Ranking of rounds: passive first, then the number of pairs meeting the target, then
+    /// the worst R^2.
+    fn score(&self, target: f64) -> (bool, usize, f64) {
+        let met = self
+            .after_r2
+            .iter()
+            .filter(|(a, b)| *a >= target && *b >= target)
+            .count();
+        let worst = self
+            .after_r2
+            .iter()
+            .map(|(a, b)| a.min(*b))
+            .fold(f64::INFINITY, f64::min);
+        (self.after.0 >= -PASSIVITY_TOLERANCE, met, worst)
+    }
+}
+
 /// Fit the radiation model of n dofs from tabulated A(w), B(w) (n x n each) and A_inf.
 /// `dofs` of the result are 0..n.
 pub fn fit_radiation(
@@ -1383,14 +1629,13 @@ pub fn fit_radiation(
     let diag_peaks: Vec<f64> = (0..n).map(|i| peak(i, i)).collect();
     let max_diag = diag_peaks.iter().cloned().fold(0.0, f64::max);
 
-    let mut set = KernelSet {
-        unique: Vec::new(),
-        map: vec![vec![None; n]; n],
-    };
+    // Classify the pairs: negligible, shared with the transpose, or fitted (unique index u).
+    let mut map: Vec<Vec<Option<usize>>> = vec![vec![None; n]; n];
+    let mut searches: Vec<PairSearch> = Vec::new();
+    let mut metrics: Vec<FitMetric> = Vec::new();
     let mut pairs = Vec::new();
     for i in 0..n {
         for j in 0..n {
-            let (a, b) = (column(added_mass, i, j), column(damping, i, j));
             let reference = if i == j {
                 max_diag
             } else {
@@ -1419,78 +1664,146 @@ pub fn fit_radiation(
                 order: 0,
                 r2_added_mass: 1.0,
                 r2_damping: 1.0,
+                r2_added_mass_before_enforcement: 1.0,
+                r2_damping_before_enforcement: 1.0,
+                target_met: true,
                 relative_magnitude: rel,
                 shared_with_transpose: false,
             };
             let negligible = !(rel > 0.0) || (i != j && rel < options.coupling_threshold);
-            if negligible {
-                pairs.push(quality);
-                continue;
-            }
-            if j < i && symmetric_pair(added_mass, damping, added_mass_infinite, i, j) {
-                if let Some(u) = set.map[j][i] {
-                    set.map[i][j] = Some(u);
-                    let t = pairs
-                        .iter()
-                        .find(|p: &&PairQuality| p.i == j && p.j == i)
-                        .cloned();
-                    if let Some(t) = t {
-                        quality.order = t.order;
-                        quality.r2_added_mass = t.r2_added_mass;
-                        quality.r2_damping = t.r2_damping;
-                    }
+            if !negligible {
+                if j < i
+                    && map[j][i].is_some()
+                    && symmetric_pair(added_mass, damping, added_mass_infinite, i, j)
+                {
+                    map[i][j] = map[j][i];
                     quality.shared_with_transpose = true;
-                    pairs.push(quality);
-                    continue;
+                } else {
+                    let (a, b) = (column(added_mass, i, j), column(damping, i, j));
+                    let a_inf = added_mass_infinite[(i, j)];
+                    if let Some(search) = PairSearch::new(&w_band, &a, &b, a_inf, w_ref, options) {
+                        map[i][j] = Some(searches.len());
+                        searches.push(search);
+                        metrics.push(FitMetric::new(&w_band, &a, &b, a_inf));
+                    }
                 }
-            }
-            let a_inf = added_mass_infinite[(i, j)];
-            if let Some(fit) = fit_pair(&w_band, &a, &b, a_inf, w_ref, options)? {
-                quality.order = fit.kernel.order();
-                quality.r2_added_mass = fit.r2_a;
-                quality.r2_damping = fit.r2_b;
-                set.map[i][j] = Some(set.unique.len());
-                set.unique.push(fit.kernel);
             }
             pairs.push(quality);
         }
     }
 
+    // Order search per pair, then passivity of the whole matrix. A pair whose R^2 the
+    // enforcement pushes below the target moves to its next order that reaches the target,
+    // and the enforcement is redone from the unperturbed fits.
+    let mut chosen = Vec::with_capacity(searches.len());
+    for search in searches.iter_mut() {
+        let (order, _) = search
+            .select(options.min_order, options.r2_target)?
+            .ok_or_else(|| ModelError::Numerical {
+                what: "radiation fit".into(),
+                reason: "no order gave a finite fit".into(),
+            })?;
+        chosen.push(order);
+    }
     let grid = log_grid(0.01 * lo, 100.0 * hi, options.passivity_points);
-    let before = passivity_scan(&set.expand(), &grid)?.worst();
-    let mut iterations = 0;
-    if before.0 < -PASSIVITY_TOLERANCE && options.enforce_passivity {
-        iterations = enforce_passivity(&mut set, &grid, 30)?;
-        // Fit figures after the residue change.
-        for p in pairs.iter_mut() {
-            if let Some(u) = set.map[p.i][p.j] {
-                let (a, b) = (column(added_mass, p.i, p.j), column(damping, p.i, p.j));
-                let (ra, rb) = pair_r2(
-                    &set.unique[u],
-                    &w_band,
-                    &a,
-                    &b,
-                    added_mass_infinite[(p.i, p.j)],
-                );
-                p.r2_added_mass = ra;
-                p.r2_damping = rb;
+    let target = options.r2_target;
+    let mut best: Option<EnforcedRound> = None;
+    for _round in 0..=options.max_order {
+        let unique: Vec<KernelRealization> = searches
+            .iter()
+            .zip(&chosen)
+            .map(|(s, &o)| s.fit(o).map(|f| f.kernel.clone()))
+            .collect::<Option<_>>()
+            .ok_or_else(|| ModelError::Numerical {
+                what: "radiation fit".into(),
+                reason: "a selected order has no fit".into(),
+            })?;
+        let mut set = KernelSet {
+            unique,
+            metrics: metrics.clone(),
+            map: map.clone(),
+        };
+        let before = passivity_scan(&set.expand(), &grid)?.worst();
+        let mut iterations = 0;
+        if before.0 < -PASSIVITY_TOLERANCE && options.enforce_passivity {
+            iterations = enforce_passivity(&mut set, &grid, (lo, hi), 30)?;
+        }
+        let after_r2: Vec<(f64, f64)> = searches
+            .iter()
+            .zip(&set.unique)
+            .map(|(s, k)| pair_r2(k, &s.omega, &s.a, &s.b, s.a_inf))
+            .collect();
+        let after = passivity_scan(&set.expand(), &grid)?.worst();
+        let this = EnforcedRound {
+            set,
+            chosen: chosen.clone(),
+            before,
+            after,
+            iterations,
+            after_r2,
+        };
+        // Pairs whose target the enforcement broke move to their next order reaching it.
+        let mut changed = false;
+        if iterations > 0 {
+            for (u, search) in searches.iter_mut().enumerate() {
+                let pre_met = search
+                    .fit(chosen[u])
+                    .is_some_and(|f| f.r2_a >= target && f.r2_b >= target);
+                let (ra, rb) = this.after_r2[u];
+                if pre_met && !(ra >= target && rb >= target) {
+                    if let Some((order, true)) = search.select(chosen[u] + 1, target)? {
+                        chosen[u] = order;
+                        changed = true;
+                    }
+                }
             }
         }
+        if best.as_ref().is_none_or(|b| this.score(target) > b.score(target)) {
+            best = Some(this);
+        }
+        if !changed {
+            break;
+        }
+    }
+    let EnforcedRound {
+        set,
+        chosen,
+        before,
+        after,
+        iterations,
+        after_r2,
+    } = best.ok_or_else(|| ModelError::Numerical {
+        what: "radiation fit".into(),
+        reason: "no order search round".into(),
+    })?;
+
+    // Quality figures per pair (shared pairs copy their transpose).
+    for p in pairs.iter_mut() {
+        let Some(u) = map[p.i][p.j] else { continue };
+        let fit = searches[u].fit(chosen[u]);
+        p.order = set.unique[u].order();
+        p.r2_added_mass_before_enforcement = fit.map_or(f64::NAN, |f| f.r2_a);
+        p.r2_damping_before_enforcement = fit.map_or(f64::NAN, |f| f.r2_b);
+        p.r2_added_mass = after_r2[u].0;
+        p.r2_damping = after_r2[u].1;
+        p.target_met = p.r2_added_mass >= target && p.r2_damping >= target;
     }
     let kernels = set.expand();
-    let after = passivity_scan(&kernels, &grid)?.worst();
+    let passive = after.0 >= -PASSIVITY_TOLERANCE;
     Ok(RadiationModel {
         dofs: (0..n).collect(),
         added_mass_infinite: added_mass_infinite.clone(),
         kernels,
         quality: FitQuality {
+            targets_met: pairs.iter().all(|p| p.target_met),
+            r2_target: target,
             pairs,
             passivity: PassivityReport {
                 worst_relative_eigenvalue: after.0,
                 at_omega: after.1,
                 worst_before_enforcement: before.0,
                 enforcement_iterations: iterations,
-                passive: after.0 >= -PASSIVITY_TOLERANCE,
+                passive,
                 grid: (grid[0], grid[grid.len() - 1], grid.len()),
             },
             band: (lo, hi),
