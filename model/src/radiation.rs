@@ -1375,10 +1375,13 @@ impl KernelSet {
         for (u, (k, metric)) in self.unique.iter().zip(&self.metrics).enumerate() {
             let band_norm = 1.0 / (metric.omega.len() as f64).sqrt();
             let out_norm = 1.0 / ((outside.len().max(1) as f64).sqrt() * metric.k_scale);
-            let band = metric
-                .omega
-                .iter()
-                .map(|&w| (w, band_norm * metric.weight_b, band_norm * metric.weight_a / w));
+            let band = metric.omega.iter().map(|&w| {
+                (
+                    w,
+                    band_norm * metric.weight_b,
+                    band_norm * metric.weight_a / w,
+                )
+            });
             let rest = outside.iter().map(|&w| (w, out_norm, out_norm));
             for (w, wr, wi) in band.chain(rest) {
                 let s = Complex64::new(0.0, w);
@@ -1758,7 +1761,10 @@ pub fn fit_radiation(
                 }
             }
         }
-        if best.as_ref().is_none_or(|b| this.score(target) > b.score(target)) {
+        if best
+            .as_ref()
+            .is_none_or(|b| this.score(target) > b.score(target))
+        {
             best = Some(this);
         }
         if !changed {
