@@ -194,7 +194,7 @@ fn rao_errors(def: &ShipDefinition, model: &RadiationModel) -> [(f64, f64, f64, 
         }
         for (d, worst) in worst.iter_mut().enumerate() {
             let peak = rows.iter().map(|r| r.2[d].norm()).fold(0.0, f64::max);
-            if !(peak > 0.0) {
+            if peak <= 0.0 || peak.is_nan() {
                 continue;
             }
             for (w, we, t, f) in &rows {
