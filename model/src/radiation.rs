@@ -27,7 +27,12 @@
 //!   its data: the least-squares objective is then the sum of the two (1 - R^2) figures that the
 //!   order selection tests. Poles: roots of Q (companion matrix), unstable ones reflected, then
 //!   the residues are refitted with the poles fixed and K(0) = 0 imposed exactly. The order rises
-//!   from `min_order` to `max_order` until R^2(A) and R^2(B) >= `r2_target` on the band.
+//!   from `min_order` to `max_order` until R^2(A) and R^2(B) >= `r2_target` on the band; if no
+//!   order reaches it, the best order (highest worse-of-two R^2) is kept and the pair is
+//!   flagged ([`PairQuality::target_met`], [`FitQuality::targets_met`], the report).
+//!   The R^2 that counts is the one AFTER the passivity enforcement: a pair whose target the
+//!   enforcement breaks moves to its next order that reaches it and the enforcement is redone
+//!   (the best round is kept). Both R^2, before and after, are reported per pair.
 //!   Pairs below `coupling_threshold` sqrt(peak|K_ii| peak|K_jj|) get no states. Pairs whose data
 //!   are symmetric (K_ji = K_ij to 1e-9) share one fit.
 //! - Realisation in real modal form: a real pole p is a 1x1 block (a = p, b = 1, c = r); a
@@ -37,9 +42,13 @@
 //!   invertible.
 //! - Passivity: the Hermitian part of the full fitted K(jw) matrix must be positive
 //!   semi-definite on a dense grid (`passivity_points`, 0.01 w_min .. 100 w_max). If not, and
-//!   `enforce_passivity`, the residues are perturbed (minimum relative change, linearised
-//!   eigenvalue constraints at the violating local minima, K(0) = 0 kept) and the outcome is
-//!   reported either way.
+//!   `enforce_passivity`, the residues are perturbed with the poles fixed: linearised
+//!   eigenvalue constraints at the violating local minima and K(0) = 0, minimising the change
+//!   of the fitted response in the fit metric itself (the weighted A and B errors on the band,
+//!   so R^2 moves as little as possible) plus the change of K(jw)/peak|K| on a log grid
+//!   outside the band (null-space least squares). Minimising the relative residue change
+//!   instead, as before, could wreck a fit whose residues nearly cancel: the strip-theory
+//!   roll kernel went from R^2(B) 0.997 to 0.09. The outcome is reported either way.
 //! - Time domain: [`RadiationStateSpace`] (ODE right-hand side for an outer RK4, force, and an
 //!   exact first-order-hold update over any step) and [`ConvolutionRadiation`] (direct
 //!   trapezoidal convolution with a fixed ring buffer, the reference).
