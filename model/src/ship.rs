@@ -86,12 +86,12 @@ impl ShipDefinition {
 
 /// Radiation-fit settings of the ship: the band starts at 0.3 rad/s (w sqrt(L/g) ~ 0.7 for
 /// the default hull; strip-theory heave added mass diverges like log w below it) and the
-/// order search starts at 8, which every pair of the default hull needs for R^2 >= 0.99.
+/// target is R^2 >= 0.99999 on A and B of every pair (orders 5-7 on the default hull), so that
+/// fitted and tabulated ship responses agree within about 0.5%.
 pub fn radiation_fit_options() -> crate::radiation::RadiationFitOptions {
     crate::radiation::RadiationFitOptions {
         omega_min: Some(0.3),
-        min_order: 8,
-        max_order: 12,
+        r2_target: 0.99999,
         ..Default::default()
     }
 }

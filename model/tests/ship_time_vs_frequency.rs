@@ -68,10 +68,21 @@ fn regular_wave_amplitudes_and_phases_match_the_frequency_domain() {
             };
             for &d in dofs {
                 let (a, f, t) = (td[d], fd_fit.motion[d], fd_tab.motion[d]);
-                let e_fit = (a.norm() / f.norm() - 1.0).abs();
-                let p_fit = (a / f).arg().to_degrees().abs();
-                let e_tab = (a.norm() / t.norm() - 1.0).abs();
-                let p_tab = (a / t).arg().to_degrees().abs();
+                // Natural scale of the response: the wave amplitude for sway and heave, the
+                // wave slope kA for roll and pitch. A response below 5% of it (pitch in beam
+                // seas, ~1e-3 kA) is judged by its error relative to that scale, since a
+                // relative error of a near-cancellation means nothing.
+                let scale = if d == 0 || d == 1 { 1.0 } else { k };
+                let (e_fit, p_fit, e_tab, p_tab) = if t.norm() >= 0.05 * scale {
+                    (
+                        (a.norm() / f.norm() - 1.0).abs(),
+                        (a / f).arg().to_degrees().abs(),
+                        (a.norm() / t.norm() - 1.0).abs(),
+                        (a / t).arg().to_degrees().abs(),
+                    )
+                } else {
+                    ((a - f).norm() / scale, 0.0, (a - t).norm() / scale, 0.0)
+                };
                 println!(
                     "{heading_deg:5.0} {lambda_over_l:9.3}  {:6} {:10.4e} {:10.4e} {:10.4e} {:8.3} {:8.3} {:8.3} {:8.3}",
                     SHIP_DOF_NAMES[d], a.norm(), f.norm(), t.norm(), 100.0 * e_fit, p_fit, 100.0 * e_tab, p_tab
@@ -88,8 +99,8 @@ fn regular_wave_amplitudes_and_phases_match_the_frequency_domain() {
         100.0 * worst_table.0,
         worst_table.1
     );
-    // The integrator against the frequency-domain solution of the same (fitted) model. The
-    // tabulated comparison measures the radiation fit's own error; it is printed, and it is
-    // not yet within 1% near roll resonance (see the closing note of issue 2).
+    // The integrator against the frequency-domain solution of the same (fitted) model, and
+    // against the frequency-domain solution with the tabulated strip-theory coefficients.
     assert!(worst_fit.0 < 0.01 && worst_fit.1 < 2.0);
+    assert!(worst_table.0 < 0.01 && worst_table.1 < 2.0);
 }
