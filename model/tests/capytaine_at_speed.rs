@@ -47,8 +47,8 @@ fn bem_data_at_forward_speed_agree_with_strip_theory_in_head_seas() {
         worst = worst.max((hs / hb - 1.0).abs()).max((ps / pb - 1.0).abs());
     }
     println!("worst strip/BEM difference: {:.1}%", 100.0 * worst);
-    // Two approximations of the same ship, not a truth and an error: measured 20.1% (pitch at
-    // lambda/L = 1, 4% at lambda/L 4 ... 1.5 otherwise within 13%), against 5.2% at zero speed
+    // Two approximations of the same ship, not a truth and an error: measured worst 20.1%
+    // (pitch at lambda/L = 1; every other point below 14%), against 5.2% at zero speed
     // (capytaine_vs_strip). At Fn 0.25 the zero-speed BEM excitation lacks the STF speed terms
     // of the diffraction moments that strip theory has, and STF itself is known to be within
     // 10-20% of experiments in pitch near lambda/L = 1. The bound guards against sign or
