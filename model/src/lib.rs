@@ -1,10 +1,17 @@
 //! FoilHull physics: a ship with flapping hydrofoils in waves, as a pure-Rust library.
 //!
-//! Modules follow the domain (DESIGN.md): `hull` and `lewis` (geometry, hydrostatics),
-//! `section` (2D hydrodynamics), `strip` (strip theory at forward speed), `wamit` (BEM
-//! databases), `hydrodynamics` (the tabulated linear hydrodynamics both produce), `radiation`
-//! (Cummins memory), `waves`, `ship` and `integrator` (time domain), `frequency_domain`.
-//! Sign conventions live in `dof`.
+//! Modules follow the domain (DESIGN.md): `hull` and `lewis` (geometry, hydrostatics, the
+//! fitted default ship), `mesh` (panel mesh and GDF export for BEM codes), `section` (2D
+//! Ursell-Tasai hydrodynamics), `strip` (strip theory at forward speed), `wamit` (BEM
+//! databases as Capytaine writes them), `hydrodynamics` (the tabulated linear hydrodynamics
+//! both produce, and the STF speed terms), `roll_damping` (viscous roll damping), `radiation`
+//! (Cummins memory: retardation, fitted state space, convolution), `waves`, `ship` and
+//! `integrator` (time domain), `frequency_domain` (RAOs, spectra, natural frequencies).
+//! Sign conventions live in `dof`, water properties and the dispersion relation in `water`.
+//!
+//! A typical use: `Hull::default_ship()` -> `strip::hydro_database` (or
+//! `wamit::read_database`) -> `ship::ShipDefinition::new` -> `frequency_domain::rao`, or
+//! `radiation::fit_database` + `waves::WaveField::new` -> `ship::Ship::new` and `advance`.
 
 // `!(x > 0.0)` is the NaN-rejecting comparison this crate uses on purpose.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
