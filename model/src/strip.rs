@@ -211,6 +211,12 @@ struct Sectional {
     s33: f64,
 }
 
+impl Sectional {
+    fn new(s22: f64, s24: f64, s44: f64, s33: f64) -> Self {
+        Self { s22, s24, s44, s33 }
+    }
+}
+
 /// Strip integrals of sectional values into a 6x6 matrix about G (module doc).
 fn assemble(strips: &[Strip], values: &[Sectional], zg: f64) -> Matrix6<f64> {
     let mut m = Matrix6::zeros();
@@ -236,22 +242,12 @@ fn assemble(strips: &[Strip], values: &[Sectional], zg: f64) -> Matrix6<f64> {
 
 fn added_mass_values(sol: &SectionSolution) -> Sectional {
     let c = sol.coefficients;
-    Sectional {
-        s22: c.a22,
-        s24: c.a24,
-        s44: c.a44,
-        s33: c.a33,
-    }
+    Sectional::new(c.a22, c.a24, c.a44, c.a33)
 }
 
 fn damping_values(sol: &SectionSolution) -> Sectional {
     let c = sol.coefficients;
-    Sectional {
-        s22: c.b22,
-        s24: c.b24,
-        s44: c.b44,
-        s33: c.b33,
-    }
+    Sectional::new(c.b22, c.b24, c.b44, c.b33)
 }
 
 /// Section potentials tabulated on encounter frequencies, `[frequency][strip]`.

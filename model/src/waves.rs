@@ -724,6 +724,18 @@ pub struct WaveKinematics {
     pub acceleration_m_s2: [f64; 3],
 }
 
+impl WaveKinematics {
+    /// Kinematics of the full sea times the start-up ramp R(t): the acceleration of the
+    /// ramped field includes R'(t) u.
+    fn ramped(eta: f64, u: [f64; 3], a: [f64; 3], ramp: f64, rate: f64) -> Self {
+        Self {
+            elevation_m: ramp * eta,
+            velocity_m_s: u.map(|v| ramp * v),
+            acceleration_m_s2: [0, 1, 2].map(|i| ramp * a[i] + rate * u[i]),
+        }
+    }
+}
+
 /// Per-component constants of the evaluation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Line {
@@ -951,13 +963,7 @@ impl WaveField {
             ah_y += ah * l.sin_heading;
             az -= aw * l.omega * sh * c;
         }
-        let u = [uh_x, uh_y, uz];
-        let a = [ah_x, ah_y, az];
-        WaveKinematics {
-            elevation_m: ramp * eta,
-            velocity_m_s: u.map(|v| ramp * v),
-            acceleration_m_s2: [0, 1, 2].map(|i| ramp * a[i] + rate * u[i]),
-        }
+        WaveKinematics::ramped(eta, [uh_x, uh_y, uz], [ah_x, ah_y, az], ramp, rate)
     }
 
     /// Time factors at time t (allocates; see `update_wave_time` to reuse a buffer).
@@ -1031,13 +1037,7 @@ impl WaveField {
             az -= l.omega * wsh * q_re;
         }
         let (ramp, rate) = (wt.ramp, wt.ramp_rate);
-        let u = [uh_x, uh_y, uz];
-        let a = [ah_x, ah_y, az];
-        WaveKinematics {
-            elevation_m: ramp * eta,
-            velocity_m_s: u.map(|v| ramp * v),
-            acceleration_m_s2: [0, 1, 2].map(|i| ramp * a[i] + rate * u[i]),
-        }
+        WaveKinematics::ramped(eta, [uh_x, uh_y, uz], [ah_x, ah_y, az], ramp, rate)
     }
 }
 
