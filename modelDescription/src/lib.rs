@@ -1,12 +1,30 @@
-//! The single table of FoilHull's FMU variables. Everything that names a variable — the
-//! modelDescription.xml generator, the value-reference dispatch of the `fmu` crate, the HTML
-//! documentation and the OSP model description — reads this table; nothing is written twice.
+//! The single table of FoilHull's FMU variables and everything generated from it. Everything
+//! that names a variable — the modelDescription.xml generator, the value-reference dispatch of
+//! the `fmu` crate, the HTML documentation and the OSP model description — reads this table;
+//! nothing is written twice.
 //!
 //! Each variable carries a `Key`, the meaning the FMU dispatches on, so value references are
 //! assigned here and only here.
+//!
+//! - [`model_description_xml`]: FMI 2.0 `modelDescription.xml` (serde + quick-xml).
+//! - [`guid`]: `{8-4-4-4-12}`, a hash of the description and of the model/fmu sources.
+//! - [`documentation_html`]: `documentation/index.html`.
+//! - [`osp_model_description_xml`]: `FoilHull_OspModelDescription.xml` (OSP-IS 1.0).
 
+mod guid;
+mod html;
+mod osp;
 pub mod table;
+mod xml;
 
+pub use guid::{fnv1a_128, fnv1a_128_of, guid, guid_of, uuid_text, SOURCE_FINGERPRINT};
+pub use html::documentation_html;
+pub use osp::{osp_model_description_xml, OSP_NAMESPACE};
 pub use table::{
-    variable, variables, Causality, Initial, Key, Start, VarType, Variability, Variable,
+    unit_definition, units, variable, variables, BaseUnitExponents, Causality, DisplayUnit,
+    Initial, Key, Start, UnitDefinition, VarType, Variability, Variable,
+};
+pub use xml::{
+    model_description_xml, DEFAULT_START_TIME_S, DEFAULT_STEP_SIZE_S, DEFAULT_STOP_TIME_S,
+    LOG_CATEGORIES, MODEL_IDENTIFIER,
 };

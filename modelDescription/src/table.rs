@@ -274,6 +274,107 @@ pub fn variable(value_reference: u32, var_type: VarType) -> Option<&'static Vari
         .find(|v| v.value_reference == value_reference && v.var_type == var_type)
 }
 
+/// SI base-unit exponents of a unit (FMI 2.0 `BaseUnit`; factor 1, offset 0 throughout).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct BaseUnitExponents {
+    pub kg: i32,
+    pub m: i32,
+    pub s: i32,
+    pub a: i32,
+    pub k: i32,
+    pub mol: i32,
+    pub cd: i32,
+    pub rad: i32,
+}
+
+/// A display unit: `display = factor * value + offset` (FMI 2.0 section 2.2.2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DisplayUnit {
+    pub name: &'static str,
+    pub factor: f64,
+    pub offset: f64,
+}
+
+/// A unit of the table with its base-unit exponents and display units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct UnitDefinition {
+    pub name: &'static str,
+    pub base: BaseUnitExponents,
+    pub display_units: &'static [DisplayUnit],
+}
+
+const fn exponents(kg: i32, m: i32, s: i32, rad: i32) -> BaseUnitExponents {
+    BaseUnitExponents {
+        kg,
+        m,
+        s,
+        a: 0,
+        k: 0,
+        mol: 0,
+        cd: 0,
+        rad,
+    }
+}
+
+const fn unit(
+    name: &'static str,
+    base: BaseUnitExponents,
+    display_units: &'static [DisplayUnit],
+) -> UnitDefinition {
+    UnitDefinition {
+        name,
+        base,
+        display_units,
+    }
+}
+
+const fn display(name: &'static str, factor: f64) -> DisplayUnit {
+    DisplayUnit {
+        name,
+        factor,
+        offset: 0.0,
+    }
+}
+
+/// deg per rad.
+pub const DEG_PER_RAD: f64 = 180.0 / PI;
+/// kn per m/s: 1 kn = 1852 m / 3600 s exactly.
+pub const KN_PER_M_S: f64 = 3600.0 / 1852.0;
+
+static UNITS: &[UnitDefinition] = &[
+    unit("1", exponents(0, 0, 0, 0), &[]),
+    unit("m", exponents(0, 1, 0, 0), &[]),
+    unit("s", exponents(0, 0, 1, 0), &[]),
+    unit("rad", exponents(0, 0, 0, 1), &[display("deg", DEG_PER_RAD)]),
+    unit("kg", exponents(1, 0, 0, 0), &[display("t", 1e-3)]),
+    unit("N", exponents(1, 1, -2, 0), &[display("kN", 1e-3)]),
+    unit("N.m", exponents(1, 2, -2, 0), &[display("kN.m", 1e-3)]),
+    unit("m/s", exponents(0, 1, -1, 0), &[display("kn", KN_PER_M_S)]),
+    unit("m/s2", exponents(0, 1, -2, 0), &[]),
+    unit(
+        "rad/s",
+        exponents(0, 0, -1, 1),
+        &[display("deg/s", DEG_PER_RAD)],
+    ),
+    unit(
+        "rad/s2",
+        exponents(0, 0, -2, 1),
+        &[display("deg/s2", DEG_PER_RAD)],
+    ),
+    unit("kg/m3", exponents(1, -3, 0, 0), &[]),
+    unit("m3", exponents(0, 3, 0, 0), &[]),
+];
+
+/// Every unit a variable of the table may name, with its display units.
+pub fn units() -> &'static [UnitDefinition] {
+    UNITS
+}
+
+/// The unit definition of a unit name, if the table defines it.
+pub fn unit_definition(name: &str) -> Option<&'static UnitDefinition> {
+    UNITS.iter().find(|u| u.name == name)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
