@@ -1,6 +1,8 @@
 //! `documentation/index.html`: a self-contained page (inline CSS, no scripts, no external
 //! files) generated from the variable table: an introduction (what FoilHull is, frames and
-//! sign conventions, the default scenario) and one table per variable kind.
+//! sign conventions, the default scenario) and one table per variable kind. The markup is
+//! also well-formed XML (void elements self-closed, only the XML entities escaped), so that
+//! XML tools can read it.
 
 use crate::table::{unit_definition, variables, Causality, Start, Variable};
 use crate::xml::{
@@ -130,9 +132,9 @@ integrated with fixed internal RK4 sub-steps of at most <code>solver.step</code>
 <li>Ship frame moving with the mean speed U: x forward, y to port, z up; origin midship on \
 the calm waterline. Motions are those of the centre of gravity G.</li>
 <li>Sway positive to port, heave positive up, roll positive starboard down, pitch positive \
-bow down. The vertical displacement at station x is heave &minus; x&middot;pitch.</li>
-<li>Wave heading: the direction the waves travel, from +x towards +y: 0&deg; following \
-seas, 180&deg; head seas, 90&deg; waves travelling to port (coming from starboard).</li>
+bow down. The vertical displacement at station x is heave − x·pitch.</li>
+<li>Wave heading: the direction the waves travel, from +x towards +y: 0° following \
+seas, 180° head seas, 90° waves travelling to port (coming from starboard).</li>
 <li>SI units throughout (m, s, kg, N, rad); angles have display unit deg, speed kn.</li>
 </ul>
 <h2 id=\"scenario\">Default scenario</h2>
@@ -148,9 +150,9 @@ Default experiment: 0 to {} s with communication step {} s.</p>\n",
 /// The complete `documentation/index.html`.
 pub fn documentation_html() -> String {
     let mut page = format!(
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n\
          <title>{MODEL_IDENTIFIER} FMU</title>\n<style>{STYLE}</style>\n</head>\n<body>\n\
-         <h1>{MODEL_IDENTIFIER} &mdash; FMI 2.0 Co-Simulation FMU</h1>\n"
+         <h1>{MODEL_IDENTIFIER} — FMI 2.0 Co-Simulation FMU</h1>\n"
     );
     page.push_str(&intro());
     page.push_str(&section("Parameters", "parameters", Causality::Parameter));

@@ -6,10 +6,10 @@
 //! Each variable carries a `Key`, the meaning the FMU dispatches on, so value references are
 //! assigned here and only here.
 //!
-//! - [`model_description_xml`]: FMI 2.0 `modelDescription.xml` (serde + quick-xml).
-//! - [`guid`]: `{8-4-4-4-12}`, a hash of the description and of the model/fmu sources.
-//! - [`documentation_html`]: `documentation/index.html`.
-//! - [`osp_model_description_xml`]: `FoilHull_OspModelDescription.xml` (OSP-IS 1.0).
+//! - [`model_description_xml`] gives FMI 2.0 `modelDescription.xml` (serde + quick-xml).
+//! - [`guid`] gives `{8-4-4-4-12}`, a hash of the description and of the model/fmu sources.
+//! - [`documentation_html`] gives `documentation/index.html`.
+//! - [`osp_model_description_xml`] gives `FoilHull_OspModelDescription.xml` (OSP-IS 1.0).
 
 mod guid;
 mod html;
