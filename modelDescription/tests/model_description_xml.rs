@@ -373,8 +373,8 @@ fn every_variable_obeys_the_fmi_2_rules() {
                     assert!(lo <= hi, "{name}: min > max");
                 }
                 if let Some(s) = start.map(|x| number(x, "start")) {
-                    assert!(min.map_or(true, |lo| lo <= s), "{name}: start < min");
-                    assert!(max.map_or(true, |hi| s <= hi), "{name}: start > max");
+                    assert!(min.is_none_or(|lo| lo <= s), "{name}: start < min");
+                    assert!(max.is_none_or(|hi| s <= hi), "{name}: start > max");
                 }
                 if let Some(unit) = t.attr("unit") {
                     let display = defined_units
@@ -401,8 +401,8 @@ fn every_variable_obeys_the_fmi_2_rules() {
                 let min = t.attr("min").map(parse);
                 let max = t.attr("max").map(parse);
                 if let Some(s) = start.map(parse) {
-                    assert!(min.map_or(true, |lo| lo <= s), "{name}: start < min");
-                    assert!(max.map_or(true, |hi| s <= hi), "{name}: start > max");
+                    assert!(min.is_none_or(|lo| lo <= s), "{name}: start < min");
+                    assert!(max.is_none_or(|hi| s <= hi), "{name}: start > max");
                 }
                 for a in t.attr_names() {
                     assert!(
@@ -412,10 +412,7 @@ fn every_variable_obeys_the_fmi_2_rules() {
                 }
             }
             "Boolean" => {
-                assert!(
-                    start.map_or(true, |s| s == "true" || s == "false"),
-                    "{name}"
-                );
+                assert!(start.is_none_or(|s| s == "true" || s == "false"), "{name}");
                 assert!(t
                     .attr_names()
                     .iter()

@@ -68,12 +68,12 @@ fn start_values_match_the_declared_type_and_lie_within_bounds() {
             Some(Start::Real(x)) => {
                 assert!(x.is_finite(), "{}", v.name);
                 assert!(
-                    v.min.map_or(true, |lo| lo <= x),
+                    v.min.is_none_or(|lo| lo <= x),
                     "{}: start below min",
                     v.name
                 );
                 assert!(
-                    v.max.map_or(true, |hi| x <= hi),
+                    v.max.is_none_or(|hi| x <= hi),
                     "{}: start above max",
                     v.name
                 );
@@ -82,12 +82,12 @@ fn start_values_match_the_declared_type_and_lie_within_bounds() {
             Some(Start::Integer(i)) => {
                 let x = f64::from(i);
                 assert!(
-                    v.min.map_or(true, |lo| lo <= x),
+                    v.min.is_none_or(|lo| lo <= x),
                     "{}: start below min",
                     v.name
                 );
                 assert!(
-                    v.max.map_or(true, |hi| x <= hi),
+                    v.max.is_none_or(|hi| x <= hi),
                     "{}: start above max",
                     v.name
                 );
