@@ -1,6 +1,206 @@
-//! Assembles FoilHull.fmu. Not yet implemented: see issue 3.
-fn main() {
-    eprintln!("packaging: FoilHull.fmu is not built yet (issue 3); run the model's default scenario instead:");
-    eprintln!("  cargo run --release -p foilhull-model --example default_scenario");
-    std::process::exit(1);
+//! `cargo run --release -p packaging`: builds the FMU's cdylib, assembles
+//! `target/fmu/FoilHull.fmu` (modelDescription.xml, binaries/linux64/FoilHull.so,
+//! resources/, documentation/index.html) and `target/fmu/FoilHull_OspModelDescription.xml`,
+//! then runs the default scenario through the packaged binary (unzipped into a temporary
+//! directory and loaded with the foilhull-tests importer, exactly as the Rust tests do),
+//! prints a summary and writes `target/fmu/default_scenario.csv` and `default_scenario.svg`.
+
+mod plot;
+mod zipfmu;
+
+use foilhull_model_description as md;
+use foilhull_tests::scenario::{self, SignalStats, Trajectory};
+use foilhull_tests::{paths, Fmu, ModelDescription, Value};
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+/// Simulated time of the default run: 10 minutes of sea keeps the command well under 20 s.
+const DURATION_S: f64 = 600.0;
+/// Communication step of the DefaultExperiment.
+const STEP_S: f64 = 0.05;
+/// Statistics start after the start-up ramp and its transient.
+const STATS_FROM_S: f64 = 100.0;
+
+fn main() -> ExitCode {
+    match run() {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("packaging: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run() -> Result<(), String> {
+    let target = paths::target_dir();
+    let so = build_cdylib(&target)?;
+    let out_dir = paths::fmu_dir();
+    std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let fmu_path = paths::packaged_fmu();
+    let database = paths::workspace_root().join("model/tests/data/wamit/default_ship");
+    zipfmu::write_fmu(&fmu_path, &so, &database)?;
+    let osp = out_dir.join(format!("{}_OspModelDescription.xml", md::MODEL_IDENTIFIER));
+    std::fs::write(&osp, md::osp_model_description_xml())
+        .map_err(|e| format!("{}: {e}", osp.display()))?;
+    println!("wrote {}", fmu_path.display());
+    println!("wrote {}", osp.display());
+
+    let fmu = Fmu::load(&fmu_path).map_err(|e| format!("loading the packaged FMU: {e}"))?;
+    let trajectory = scenario::run(&fmu, DURATION_S, STEP_S, true, |_| Ok(()))
+        .map_err(|e| format!("default scenario through the packaged FMU: {e}"))?;
+    print_summary(fmu.description(), &trajectory);
+    let csv = out_dir.join("default_scenario.csv");
+    std::fs::write(&csv, trajectory.to_csv()).map_err(|e| format!("{}: {e}", csv.display()))?;
+    let svg = out_dir.join("default_scenario.svg");
+    std::fs::write(&svg, plot::svg(&trajectory)).map_err(|e| format!("{}: {e}", svg.display()))?;
+    println!("wrote {}", csv.display());
+    println!("wrote {}", svg.display());
+    Ok(())
+}
+
+/// Runs `cargo build --release -p foilhull-fmu` into the same target directory and returns
+/// the cdylib's path.
+fn build_cdylib(target: &Path) -> Result<PathBuf, String> {
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let status = Command::new(&cargo)
+        .args(["build", "--release", "-p", "foilhull-fmu"])
+        .current_dir(paths::workspace_root())
+        .env("CARGO_TARGET_DIR", target)
+        .status()
+        .map_err(|e| format!("running {cargo:?} build: {e}"))?;
+    if !status.success() {
+        return Err(format!(
+            "cargo build --release -p foilhull-fmu failed: {status}"
+        ));
+    }
+    let so = target.join("release").join("libfoilhull_fmu.so");
+    if !so.is_file() {
+        return Err(format!(
+            "{} not found: foilhull-fmu must build a cdylib",
+            so.display()
+        ));
+    }
+    Ok(so)
+}
+
+fn start_real(md: &ModelDescription, name: &str) -> Option<f64> {
+    md.variable(name)
+        .and_then(Value::start_of)
+        .and_then(Result::ok)
+        .and_then(|v| match v {
+            Value::Real(x) => Some(x),
+            _ => None,
+        })
+}
+
+fn start_integer(md: &ModelDescription, name: &str) -> Option<i32> {
+    md.variable(name)
+        .and_then(Value::start_of)
+        .and_then(Result::ok)
+        .and_then(|v| match v {
+            Value::Integer(x) => Some(x),
+            _ => None,
+        })
+}
+
+fn show(x: Option<f64>, scale: f64, digits: usize) -> String {
+    x.map(|x| format!("{:.*}", digits, x * scale))
+        .unwrap_or_else(|| "?".into())
+}
+
+fn print_summary(md: &ModelDescription, t: &Trajectory) {
+    let deg = 180.0 / std::f64::consts::PI;
+    let kn = 3600.0 / 1852.0;
+    let sea = match start_integer(md, "wave.kind") {
+        Some(0) => "calm water",
+        Some(1) => "regular waves",
+        Some(2) => "irregular long-crested sea",
+        Some(3) => "irregular short-crested sea",
+        _ => "sea of unknown kind",
+    };
+    let spectrum = match start_integer(md, "wave.spectrum") {
+        Some(0) => "Bretschneider",
+        Some(1) => "JONSWAP",
+        _ => "?",
+    };
+    println!();
+    println!(
+        "FoilHull default scenario through the packaged FMU ({} {})",
+        md.model_name, md.guid
+    );
+    println!(
+        "  ship   {} at {} m/s ({} kn)",
+        md.variable("hull.preset")
+            .and_then(|v| v.start.clone())
+            .unwrap_or_default(),
+        show(start_real(md, "ship.speed"), 1.0, 3),
+        show(start_real(md, "ship.speed"), kn, 1),
+    );
+    println!(
+        "  sea    {sea}, {spectrum}, Hs {} m, Tp {} s, heading {} deg (180 = head seas), {} components, seed {}",
+        show(start_real(md, "wave.Hs"), 1.0, 2),
+        show(start_real(md, "wave.Tp"), 1.0, 2),
+        show(start_real(md, "wave.heading"), deg, 0),
+        start_integer(md, "wave.components").map_or("?".into(), |n| n.to_string()),
+        start_integer(md, "wave.seed").map_or("?".into(), |n| n.to_string()),
+    );
+    println!("  calculated parameters after initialisation:");
+    for (name, value) in &t.calculated {
+        let unit = md
+            .variable(name)
+            .and_then(|v| v.unit.clone())
+            .unwrap_or_default();
+        println!("    {name:<28} {value:>14.4} {unit}");
+    }
+    let from = t.time.iter().position(|&x| x >= STATS_FROM_S).unwrap_or(0);
+    println!(
+        "  motions over {:.0}..{:.0} s (after the start-up ramp), significant = 4 sigma double amplitude:",
+        t.time.get(from).copied().unwrap_or(0.0),
+        t.time.last().copied().unwrap_or(0.0)
+    );
+    println!(
+        "    {:<26} {:>10} {:>12} {:>10} {:>6}",
+        "signal", "rms", "significant", "max |x|", "unit"
+    );
+    let rows: [(&str, f64, &str); 7] = [
+        ("wave.elevation", 1.0, "m"),
+        ("ship.heave", 1.0, "m"),
+        ("ship.pitch", deg, "deg"),
+        ("ship.roll", deg, "deg"),
+        ("ship.heaveVelocity", 1.0, "m/s"),
+        ("ship.heaveAcceleration", 1.0, "m/s2"),
+        ("ship.pitchAcceleration", deg, "deg/s2"),
+    ];
+    for (name, scale, unit) in rows {
+        match t.column(name) {
+            Some(column) => {
+                let scaled: Vec<f64> = column[from..].iter().map(|x| x * scale).collect();
+                let s = SignalStats::of(&scaled);
+                println!(
+                    "    {name:<26} {:>10.4} {:>12.4} {:>10.4} {unit:>6}",
+                    s.rms,
+                    s.significant(),
+                    s.max_abs
+                );
+            }
+            None => println!("    {name:<26} (not an output of this FMU)"),
+        }
+    }
+    if let (Some(column), Some(hs)) = (t.column("wave.elevation"), start_real(md, "wave.Hs")) {
+        let measured = SignalStats::of(&column[from..]).significant();
+        println!(
+            "    wave elevation 4 sigma {measured:.2} m against Hs {hs:.2} m (one finite record)"
+        );
+    }
+    let simulated = t.time.last().copied().unwrap_or(0.0);
+    let wall = t.step_wall.as_secs_f64();
+    println!(
+        "  wall time: instantiate + initialise {:.3} s; {} steps of {} s in {:.3} s ({:.1} us per step), real-time factor {:.0}",
+        t.init_wall.as_secs_f64(),
+        t.time.len().saturating_sub(1),
+        STEP_S,
+        wall,
+        1e6 * wall / (t.time.len().saturating_sub(1).max(1) as f64),
+        if wall > 0.0 { simulated / wall } else { f64::INFINITY },
+    );
 }

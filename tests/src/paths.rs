@@ -1,0 +1,40 @@
+//! Where the workspace puts its build products: the cargo target directory (the
+//! `CARGO_TARGET_DIR` environment variable, relative to the current directory as cargo reads
+//! it, or the workspace's `target/`) and the packaged FMU under `<target>/fmu/`.
+
+use std::path::{Path, PathBuf};
+
+/// The workspace root (the parent of this crate's directory).
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| PathBuf::from("."))
+}
+
+/// The cargo target directory in use.
+pub fn target_dir() -> PathBuf {
+    match std::env::var_os("CARGO_TARGET_DIR") {
+        Some(dir) if !dir.is_empty() => {
+            let dir = PathBuf::from(dir);
+            if dir.is_absolute() {
+                dir
+            } else {
+                std::env::current_dir()
+                    .map(|cwd| cwd.join(&dir))
+                    .unwrap_or(dir)
+            }
+        }
+        _ => workspace_root().join("target"),
+    }
+}
+
+/// `<target>/fmu`, where packaging writes its products.
+pub fn fmu_dir() -> PathBuf {
+    target_dir().join("fmu")
+}
+
+/// `<target>/fmu/FoilHull.fmu`.
+pub fn packaged_fmu() -> PathBuf {
+    fmu_dir().join("FoilHull.fmu")
+}
