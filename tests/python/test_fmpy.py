@@ -1,0 +1,290 @@
+"""FMPy against the packaged FMU: validation, co-simulation, and call-by-call FMU2Slave tests
+of the pitfalls in shared/reference/fmi-notes.md reachable from Python. FMPy raises
+FMICallException for any status above Warning, so `pytest.raises(FMICallException)` asserts
+Discard, Error or Fatal."""
+
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+from fmpy.fmi1 import FMICallException
+from fmpy.validation import validate_fmu
+
+from conftest import all_finite, real_outputs, require_fmu, run_steps
+
+H = 0.05
+
+
+def test_fmpy_validate_finds_no_problems(fmu):
+    assert validate_fmu(str(fmu)) == []
+    # The command line tool's exit code is the number of problems.
+    cli = subprocess.run([sys.executable, "-m", "fmpy", "validate", str(fmu)], capture_output=True, text=True)
+    assert cli.returncode == 0, cli.stdout + cli.stderr
+
+
+def test_simulate_fmu_cosimulation_600_s_has_finite_outputs(fmu, md):
+    outputs = [v.name for v in real_outputs(md)]
+    result = simulate_fmu(
+        str(fmu), fmi_type="CoSimulation", stop_time=600.0, step_size=H, output_interval=H, output=outputs
+    )
+    assert len(result) == pytest.approx(600.0 / H + 1, abs=1)
+    assert result["time"][-1] == pytest.approx(600.0)
+    for name in outputs:
+        assert np.isfinite(result[name]).all(), name
+    # The default sea is irregular, Hs 5 m: the ship moves and the sea is there.
+    assert np.std(result["ship.heave"]) > 0.0
+    assert np.std(result["wave.elevation"]) > 0.0
+
+
+def test_wrong_guid_is_refused(new_slave):
+    with pytest.raises(Exception, match="Failed to instantiate"):
+        new_slave(guid="{00000000-0000-0000-0000-000000000000}")
+
+
+def test_unknown_value_reference_is_an_error_with_a_log(new_slave, md):
+    s = new_slave()
+    s.init()
+    unknown = max(v.valueReference for v in md.modelVariables) + 12345
+    for call in (
+        lambda: s.getReal([unknown]),
+        lambda: s.setReal([unknown], [0.0]),
+        lambda: s.getInteger([unknown]),
+        lambda: s.getBoolean([unknown]),
+        lambda: s.getString([unknown]),
+    ):
+        before = len(s.messages)
+        with pytest.raises(FMICallException):
+            call()
+        assert len(s.messages) > before, "an unknown value reference must be logged"
+
+
+def test_nvr_zero_with_null_arrays_is_ok(new_slave):
+    s = new_slave()
+    s.init()
+    c = s.fmu.component
+    for f in (s.fmi2GetReal, s.fmi2GetInteger, s.fmi2GetBoolean, s.fmi2GetString,
+              s.fmi2SetReal, s.fmi2SetInteger, s.fmi2SetBoolean, s.fmi2SetString):
+        assert f(c, None, 0, None) == 0
+
+
+def test_fixed_parameters_after_initialisation_are_errors(new_slave, md):
+    s = new_slave()
+    s.init()
+    fixed = [v for v in md.modelVariables if v.causality == "parameter" and v.variability == "fixed"]
+    assert fixed, "the FMU has fixed parameters"
+    setter = {"Real": (s.setReal, float), "Integer": (s.setInteger, int),
+              "Boolean": (s.setBoolean, lambda x: x in ("true", "1", True)), "String": (s.setString, str)}
+    for v in fixed:
+        set_value, parse = setter[v.type]
+        with pytest.raises(FMICallException):
+            set_value([v.valueReference], [parse(v.start)])
+    # Calculated parameters and outputs can never be set.
+    for v in md.modelVariables:
+        if v.causality in ("calculatedParameter", "output") and v.type == "Real":
+            with pytest.raises(FMICallException):
+                s.setReal([v.valueReference], [0.0])
+
+
+def test_tunable_parameters_and_inputs_can_be_set_after_initialisation(new_slave, md):
+    s = new_slave()
+    s.init()
+    for v in md.modelVariables:
+        if v.type == "Real" and (v.causality == "input" or v.variability == "tunable"):
+            s.setReal([v.valueReference], [float(v.start)])
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=H)
+
+
+def heave_under_force(new_slave, var, force_n, t_force=10.0, t_end=120.0):
+    """Calm water; the external heave force is set in StepComplete at t_force."""
+    s = new_slave()
+    s.setInteger([var["wave.kind"].valueReference], [0])
+    s.init()
+    vr_heave = var["ship.heave"].valueReference
+    n_before = round(t_force / H)
+    before = run_steps(s, [vr_heave], 0.0, H, n_before)
+    s.setReal([var["ship.externalForce.heave"].valueReference], [force_n])
+    after = run_steps(s, [vr_heave], n_before * H, H, round((t_end - t_force) / H))
+    return [r[0] for r in before], [r[0] for r in after]
+
+
+def test_an_input_takes_effect_at_the_next_step(new_slave, var):
+    calm_before, calm_after = heave_under_force(new_slave, var, 0.0)
+    one_before, one_after = heave_under_force(new_slave, var, 1.0e6)
+    two_before, two_after = heave_under_force(new_slave, var, 2.0e6)
+    # Nothing happens before the force is set; calm water stays calm.
+    assert one_before == calm_before == two_before
+    assert max(abs(x) for x in calm_after) < 1e-9
+    # An upward force lifts the ship (z up), from the very next step on.
+    assert one_after[0] > 0.0
+    assert one_after[-1] > 0.0
+    # The calm-water ship is linear: twice the force, twice the heave (superposition).
+    for a, b in zip(one_after, two_after):
+        assert b == pytest.approx(2.0 * a, rel=1e-9, abs=1e-15)
+
+
+def test_stop_time_undefined_is_ignored(new_slave):
+    s = new_slave()
+    # stopTimeDefined = false with a stopTime of 1 s that must be ignored.
+    assert s.fmi2SetupExperiment(s.fmu.component, 0, 0.0, 0.0, 0, 1.0) == 0
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    run_steps(s, [], 0.0, 0.5, 4)  # to 2 s, past the ignored stop time
+
+    defined = new_slave()
+    defined.init(stop_time=1.0)
+    run_steps(defined, [], 0.0, 0.5, 2)
+    with pytest.raises(FMICallException):
+        defined.doStep(currentCommunicationPoint=1.0, communicationStepSize=0.5)
+
+
+@pytest.mark.parametrize("h", [0.0, -H, -1.0])
+def test_non_positive_step_is_an_error(new_slave, h):
+    s = new_slave()
+    s.init()
+    with pytest.raises(FMICallException):
+        s.doStep(currentCommunicationPoint=0.0, communicationStepSize=h)
+
+
+def test_wrong_communication_point_is_an_error(new_slave):
+    s = new_slave()
+    s.init()
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=H)
+    with pytest.raises(FMICallException):
+        s.doStep(currentCommunicationPoint=1.0, communicationStepSize=H)
+
+
+def test_communication_points_from_nanoseconds_are_accepted(new_slave):
+    # libcosim converts integer nanoseconds to seconds at every step: t = k * 50e6 * 1e-9
+    # differs from the FMU's own sum of 0.05 s steps by a few ulps.
+    s = new_slave()
+    s.init()
+    step_ns = 50_000_000
+    for k in range(400):
+        s.doStep(currentCommunicationPoint=k * step_ns * 1e-9, communicationStepSize=step_ns * 1e-9)
+
+
+def bad_values(v):
+    """NaN, infinities, and values just outside [min, max] (negative where min >= 0)."""
+    values = [("NaN", math.nan), ("+Inf", math.inf), ("-Inf", -math.inf)] if v.type == "Real" else []
+    if v.min is not None:
+        lo = float(v.min)
+        values.append(("below min", lo - 1e-6 * max(1.0, abs(lo)) if v.type == "Real" else lo - 1))
+        if lo >= 0.0 and v.type == "Real":
+            values.append(("negative", -1.0))
+    if v.max is not None:
+        hi = float(v.max)
+        values.append(("above max", hi + 1e-6 * max(1.0, abs(hi)) if v.type == "Real" else hi + 1))
+    return values
+
+
+def bad_value_cases():
+    # validate=False: schema problems are test_fmpy_validate_finds_no_problems's to report,
+    # not a collection error hiding every other test.
+    md = read_model_description(str(require_fmu()), validate=False)
+    cases = []
+    for v in md.modelVariables:
+        if v.causality in ("parameter", "input") and v.type in ("Real", "Integer"):
+            for label, value in bad_values(v):
+                if v.type == "Integer" and not (-2**31 <= value < 2**31):
+                    continue
+                cases.append(pytest.param(v.name, value, id=f"{v.name}={label}"))
+    return cases
+
+
+@pytest.mark.parametrize("name,value", bad_value_cases())
+def test_bad_parameter_and_input_values_are_rejected_with_a_log(new_slave, var, name, value):
+    v = var[name]
+    s = new_slave()
+    set_value = (lambda x: s.setReal([v.valueReference], [x])) if v.type == "Real" else (
+        lambda x: s.setInteger([v.valueReference], [int(x)]))
+    rejected = False
+    if v.causality == "parameter":
+        s.setupExperiment(startTime=0.0)
+        try:
+            set_value(value)
+            s.enterInitializationMode()
+            s.exitInitializationMode()
+        except FMICallException:
+            rejected = True
+    else:
+        s.init()
+        try:
+            set_value(value)
+            s.doStep(currentCommunicationPoint=0.0, communicationStepSize=H)
+        except FMICallException:
+            rejected = True
+    assert rejected, f"{name} = {value} was accepted"
+    assert s.logged(name), f"no log message names {name}: {s.messages}"
+
+
+def trajectory(slave, vrs, t0, n):
+    return run_steps(slave, vrs, t0, H, n)
+
+
+def test_fmu_state_get_set_and_serialise_reproduce_trajectories_bit_for_bit(new_slave, md):
+    vrs = [v.valueReference for v in real_outputs(md)]
+    a = new_slave(name="a")
+    a.init()
+    trajectory(a, vrs, 0.0, 400)  # 20 s
+    state = a.getFMUstate()
+    first = trajectory(a, vrs, 20.0, 400)
+    a.setFMUstate(state)
+    again = trajectory(a, vrs, 20.0, 400)
+    assert again == first
+
+    a.setFMUstate(state)
+    blob = a.serializeFMUstate(state)
+    a.freeFMUstate(state)
+    b = new_slave(name="b")
+    b.init()
+    restored = b.deSerializeFMUstate(blob)
+    b.setFMUstate(restored)
+    b.freeFMUstate(restored)
+    assert trajectory(b, vrs, 20.0, 400) == first
+
+    # Corrupt or truncated bytes are an error.
+    for bad in (blob[: len(blob) // 2], b"\xff" + blob[1:], blob[:-1],
+                blob[: len(blob) // 2] + bytes([blob[len(blob) // 2] ^ 0x5A]) + blob[len(blob) // 2 + 1:]):
+        with pytest.raises(FMICallException):
+            b.deSerializeFMUstate(bad)
+
+
+def test_reset_and_reinitialisation_reproduce_a_fresh_instance(new_slave, md):
+    vrs = [v.valueReference for v in real_outputs(md)]
+    fresh = new_slave(name="fresh")
+    fresh.init()
+    reference = trajectory(fresh, vrs, 0.0, 600)
+    used = new_slave(name="used")
+    used.init()
+    trajectory(used, vrs, 0.0, 300)
+    used.reset()
+    used.init()
+    assert trajectory(used, vrs, 0.0, 600) == reference
+
+
+def test_step_sizes_from_1e_6_to_10_s_agree_with_a_fine_reference(new_slave, md):
+    outs = real_outputs(md)
+    vrs = [v.valueReference for v in outs]
+    h_ref = 0.001
+    t_end = 30.0
+    ref = new_slave(name="reference")
+    ref.init()
+    ref_rows = run_steps(ref, vrs, 0.0, h_ref, round(t_end / h_ref))
+    # Per-output scale: the largest value of the reference (floor for outputs that stay ~0).
+    scale = [max(1e-9, max(abs(r[j]) for r in ref_rows)) for j in range(len(vrs))]
+    # (h, simulated time): the smallest steps run a short window, compared at its end.
+    for h, t in [(1e-6, 0.01), (1e-5, 0.1), (1e-4, 1.0), (0.006, t_end), (0.05, t_end),
+                 (0.3, t_end), (1.5, t_end), (10.0, t_end)]:
+        s = new_slave(name=f"h{h}")
+        s.init()
+        last = run_steps(s, vrs, 0.0, h, round(t / h))[-1]
+        expected = ref_rows[round(t / h_ref) - 1]
+        for j, v in enumerate(outs):
+            # Sub-steps of at most solver.step (RK4): the communication step only changes
+            # where the equal sub-steps fall; 1e-6 of the signal's largest value is far
+            # above the RK4 truncation error at 0.01 s and far below any modelling effect.
+            assert abs(last[j] - expected[j]) <= 1e-6 * scale[j], (h, v.name, last[j], expected[j])
+        s.free()

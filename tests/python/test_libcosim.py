@@ -1,0 +1,95 @@
+"""libcosim (Open Simulation Platform, through libcosimpy) against the packaged FMU:
+a fixed-step execution of the DefaultExperiment (3600 s at 0.05 s), its outputs against FMPy's
+for the same inputs, and an execution configured by an OspSystemStructure.xml. libcosimpy's
+calls return booleans; every one is asserted."""
+
+import math
+import shutil
+
+import pytest
+from libcosimpy.CosimExecution import CosimExecution
+from libcosimpy.CosimObserver import CosimObserver
+from libcosimpy.CosimSlave import CosimLocalSlave
+
+from conftest import real_outputs, run_steps
+
+STEP_NS = 50_000_000  # 0.05 s
+HS = 3.0  # a non-default input, to show it reaches the model
+
+
+def cosim_run(fmu, md, seconds, hs=None):
+    ex = CosimExecution.from_step_size(step_size=STEP_NS)
+    idx = ex.add_local_slave(local_slave=CosimLocalSlave(fmu_path=str(fmu), instance_name="ship"))
+    assert idx >= 0
+    vr = {v.name.decode(): v.reference for v in ex.slave_variables(slave_index=idx)}
+    assert set(vr) == {v.name for v in md.modelVariables}
+    obs = CosimObserver.create_last_value()
+    assert ex.add_observer(observer=obs)
+    if hs is not None:
+        assert ex.real_initial_value(slave_index=idx, variable_reference=vr["wave.Hs"], value=hs)
+    assert ex.simulate_until(target_time=int(seconds * 1e9))
+    outs = [v.valueReference for v in real_outputs(md)]
+    return obs.last_real_values(slave_index=idx, variable_references=outs)
+
+
+def fmpy_run(new_slave, var, md, seconds, hs):
+    s = new_slave(name="fmpy")
+    s.setReal([var["wave.Hs"].valueReference], [hs])
+    s.init()
+    outs = [v.valueReference for v in real_outputs(md)]
+    h = STEP_NS * 1e-9
+    return run_steps(s, outs, 0.0, h, round(seconds / h))[-1]
+
+
+def test_libcosim_fixed_step_3600_s_has_finite_outputs(fmu, md):
+    values = cosim_run(fmu, md, 3600.0)
+    assert len(values) == len(real_outputs(md))
+    assert all(math.isfinite(x) for x in values), values
+
+
+def test_libcosim_outputs_equal_fmpy_for_the_same_inputs(fmu, md, var, new_slave):
+    cosim = cosim_run(fmu, md, 120.0, hs=HS)
+    fmpy = fmpy_run(new_slave, var, md, 120.0, HS)
+    for v, a, b in zip(real_outputs(md), cosim, fmpy):
+        # Same binary, same inputs, same step size: the communication points differ by ulps
+        # only (libcosim converts nanoseconds), which the FMU does not use for the physics.
+        assert a == pytest.approx(b, rel=1e-12, abs=1e-300), v.name
+
+
+OSP_SYSTEM_STRUCTURE = """<?xml version="1.0" encoding="utf-8"?>
+<OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">
+  <StartTime>0.0</StartTime>
+  <BaseStepSize>0.05</BaseStepSize>
+  <Algorithm>fixedStep</Algorithm>
+  <Simulators>
+    <Simulator name="ship" source="FoilHull.fmu" stepSize="0.05">
+      <InitialValues>
+        <InitialValue variable="wave.Hs"><Real value="{hs}"/></InitialValue>
+      </InitialValues>
+    </Simulator>
+  </Simulators>
+  <Connections/>
+</OspSystemStructure>
+"""
+
+
+def test_osp_system_structure_configuration_runs_and_matches_the_api_run(fmu, md, tmp_path):
+    shutil.copy(fmu, tmp_path / "FoilHull.fmu")
+    osp_md = fmu.parent / "FoilHull_OspModelDescription.xml"
+    assert osp_md.is_file(), f"{osp_md} is written by packaging next to the FMU"
+    shutil.copy(osp_md, tmp_path / osp_md.name)
+    config = tmp_path / "OspSystemStructure.xml"
+    config.write_text(OSP_SYSTEM_STRUCTURE.format(hs=HS))
+    ex = CosimExecution.from_osp_config_file(osp_path=str(config))
+    assert ex.num_slaves() == 1
+    idx = ex.slave_index_from_instance_name(instance_name="ship")
+    assert idx >= 0
+    vr = {v.name.decode(): v.reference for v in ex.slave_variables(slave_index=idx)}
+    obs = CosimObserver.create_last_value()
+    assert ex.add_observer(observer=obs)
+    assert ex.simulate_until(target_time=int(120e9))
+    outs = [vr[v.name] for v in real_outputs(md)]
+    configured = obs.last_real_values(slave_index=idx, variable_references=outs)
+    assert all(math.isfinite(x) for x in configured)
+    direct = cosim_run(fmu, md, 120.0, hs=HS)
+    assert configured == direct
