@@ -193,3 +193,55 @@ fn parse_f64(s: Option<String>) -> Result<Option<f64>, String> {
     })
     .transpose()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="M" guid="{1234}" author="a &amp; b">
+  <CoSimulation modelIdentifier="Mid" canHandleVariableCommunicationStepSize="true"/>
+  <DefaultExperiment startTime="0" stopTime="3600" stepSize="0.05"/>
+  <ModelVariables>
+    <ScalarVariable name="p" valueReference="1" causality="parameter" variability="fixed">
+      <Real start="5.453111111111111" min="0" max="20" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="s" valueReference="2" causality="parameter" variability="fixed">
+      <String start="a &lt;b&gt;"/>
+    </ScalarVariable>
+    <ScalarVariable name="y" valueReference="3">
+      <Real/>
+    </ScalarVariable>
+  </ModelVariables>
+</fmiModelDescription>"#;
+
+    #[test]
+    fn parses_identity_experiment_and_variables_with_the_standard_defaults() {
+        let md = ModelDescription::parse(XML).expect("valid");
+        assert_eq!(md.guid, "{1234}");
+        assert_eq!(md.model_identifier, "Mid");
+        assert_eq!(md.default_stop_time, Some(3600.0));
+        assert_eq!(md.default_step_size, Some(0.05));
+        assert_eq!(md.variables.len(), 3);
+        let p = md.variable("p").expect("p");
+        assert_eq!(
+            (p.kind, p.min, p.max),
+            (VarKind::Real, Some(0.0), Some(20.0))
+        );
+        assert_eq!(p.start.as_deref(), Some("5.453111111111111"));
+        assert_eq!(
+            md.variable("s").and_then(|v| v.start.clone()).as_deref(),
+            Some("a <b>")
+        );
+        let y = md.variable("y").expect("y");
+        assert_eq!(
+            (y.causality.as_str(), y.variability.as_str()),
+            ("local", "continuous")
+        );
+    }
+
+    #[test]
+    fn refuses_a_description_without_guid() {
+        assert!(ModelDescription::parse("<fmiModelDescription/>").is_err());
+    }
+}
