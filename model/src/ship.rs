@@ -716,3 +716,52 @@ impl ConvolutionMemory {
         (self.time_s, self.force, rate)
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// State access for FMU state snapshots and serialisation (issue 3)
+// ---------------------------------------------------------------------------------------------
+
+impl Ship {
+    /// The integrator state [x (4), xd (4), memory states...]; with `time_s` and
+    /// `external_force` it is everything that changes while a state-space ship runs.
+    pub fn state(&self) -> &[f64] {
+        &self.state
+    }
+
+    /// External force and moments (N, N m) last set with `set_external_force`.
+    pub fn external_force(&self) -> [f64; 4] {
+        self.external_force
+    }
+
+    /// Restores a time and a state taken with `time_s()` and `state()` from a ship built from
+    /// the same definition, radiation model, waves and options. State-space radiation only
+    /// (the convolution reference keeps a history that is not part of the state).
+    pub fn set_state(&mut self, time_s: f64, state: &[f64]) -> Result<()> {
+        crate::error::finite("time", time_s)?;
+        if self.convolution.is_some() {
+            return Err(ModelError::InvalidInput {
+                name: "ship state".into(),
+                reason: "the convolution reference cannot be restored from a state vector".into(),
+            });
+        }
+        if state.len() != self.state.len() {
+            return Err(ModelError::InvalidInput {
+                name: "ship state".into(),
+                reason: format!(
+                    "has {} values, this ship has {}",
+                    state.len(),
+                    self.state.len()
+                ),
+            });
+        }
+        if state.iter().any(|v| !v.is_finite()) {
+            return Err(ModelError::InvalidInput {
+                name: "ship state".into(),
+                reason: "contains a non-finite value".into(),
+            });
+        }
+        self.state.copy_from_slice(state);
+        self.time_s = time_s;
+        Ok(())
+    }
+}
