@@ -1,0 +1,149 @@
+//! Value references to values, through the variable table only (`variable(vr, type)` and its
+//! `Key`): what may be set in which state, validation of every value, and where each output
+//! comes from.
+//!
+//! Setting: outputs and calculated parameters never; fixed parameters in Instantiated and
+//! InitializationMode only; tunable parameters and inputs also in StepComplete (they take
+//! effect at the next step; inputs reach the ship at once, so the accelerations follow).
+//! Every Real must be finite and every Real or Integer within the table's min/max; a rejected
+//! value leaves the store unchanged and the error names the variable and the reason.
+
+use crate::instance::{Instance, Phase, Value};
+use foilhull_model_description::{
+    variable, variables, Causality, Key, VarType, Variability, Variable,
+};
+
+/// The table index and entry of a value reference of a type.
+pub fn lookup(vr: u32, var_type: VarType) -> Result<(usize, &'static Variable), String> {
+    let var = variable(vr, var_type)
+        .ok_or_else(|| format!("unknown value reference {vr} of type {var_type:?}"))?;
+    let index = variables()
+        .iter()
+        .position(|v| std::ptr::eq(v, var))
+        .ok_or_else(|| format!("value reference {vr} is not in the table"))?;
+    Ok((index, var))
+}
+
+/// Whether `var` may be set in `phase`.
+pub fn check_settable(var: &Variable, phase: Phase) -> Result<(), String> {
+    let before_init = matches!(phase, Phase::Instantiated | Phase::InitializationMode);
+    match (var.causality, var.variability) {
+        (Causality::Output, _) => Err(format!("{} is an output and cannot be set", var.name)),
+        (Causality::CalculatedParameter, _) => Err(format!(
+            "{} is a calculated parameter and cannot be set",
+            var.name
+        )),
+        (Causality::Parameter, Variability::Fixed) if !before_init => Err(format!(
+            "{} is a fixed parameter: set it before fmi2ExitInitializationMode (state {phase:?})",
+            var.name
+        )),
+        _ if before_init || phase == Phase::StepComplete => Ok(()),
+        _ => Err(format!("{} cannot be set in state {phase:?}", var.name)),
+    }
+}
+
+/// A Real value for `var`: finite and within min/max.
+pub fn validate_real(var: &Variable, value: f64) -> Result<(), String> {
+    if !value.is_finite() {
+        return Err(format!("{} = {value} rejected: not finite", var.name));
+    }
+    if let Some(min) = var.min {
+        if value < min {
+            return Err(format!(
+                "{} = {value} rejected: below the minimum {min}",
+                var.name
+            ));
+        }
+    }
+    if let Some(max) = var.max {
+        if value > max {
+            return Err(format!(
+                "{} = {value} rejected: above the maximum {max}",
+                var.name
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// An Integer value for `var`: within min/max.
+pub fn validate_integer(var: &Variable, value: i32) -> Result<(), String> {
+    let v = f64::from(value);
+    if var.min.is_some_and(|min| v < min) || var.max.is_some_and(|max| v > max) {
+        return Err(format!(
+            "{} = {value} rejected: outside [{}, {}]",
+            var.name,
+            var.min.map_or("-inf".into(), |m| m.to_string()),
+            var.max.map_or("inf".into(), |m| m.to_string())
+        ));
+    }
+    Ok(())
+}
+
+/// Validates any stored value against its variable (used on deserialised states too).
+pub fn validate_value(var: &Variable, value: &Value) -> Result<(), String> {
+    match (var.var_type, value) {
+        (VarType::Real, Value::Real(v)) => validate_real(var, *v),
+        (VarType::Integer, Value::Integer(v)) => validate_integer(var, *v),
+        (VarType::Boolean, Value::Boolean(_)) | (VarType::String, Value::String(_)) => Ok(()),
+        _ => Err(format!("{} has a value of the wrong type", var.name)),
+    }
+}
+
+/// Stores a validated value, then passes inputs on to the ship.
+pub fn set_value(
+    inst: &mut Instance,
+    vr: u32,
+    var_type: VarType,
+    value: Value,
+) -> Result<(), String> {
+    let (index, var) = lookup(vr, var_type)?;
+    check_settable(var, inst.phase())?;
+    validate_value(var, &value)?;
+    inst.core.values.set(index, value);
+    if var.causality == Causality::Input {
+        inst.apply_inputs()?;
+    }
+    Ok(())
+}
+
+/// The value of a variable now. Outputs and calculated parameters need the ship: in
+/// initialisation mode it is built (or rebuilt) from the current parameters.
+pub fn get_value(inst: &mut Instance, vr: u32, var_type: VarType) -> Result<Value, String> {
+    let (index, var) = lookup(vr, var_type)?;
+    match var.causality {
+        Causality::Parameter | Causality::Input => inst
+            .core
+            .values
+            .get(index)
+            .cloned()
+            .ok_or_else(|| format!("{} has no value", var.name)),
+        Causality::Output | Causality::CalculatedParameter => {
+            if inst.phase() == Phase::InitializationMode {
+                inst.ensure_simulation()?;
+            }
+            let sim = inst.core.simulation.as_ref().ok_or_else(|| {
+                format!(
+                    "{} is not available: the ship has not been built (state {:?})",
+                    var.name,
+                    inst.phase()
+                )
+            })?;
+            let ship = &sim.ship;
+            let c = &sim.built.calculated;
+            let v = match var.key {
+                Key::Displacement(i) if i < 4 => ship.displacement()[i],
+                Key::Velocity(i) if i < 4 => ship.velocity()[i],
+                Key::Acceleration(i) if i < 4 => ship.acceleration()[i],
+                Key::WaveElevation => ship.wave_elevation(0.0, 0.0),
+                Key::HullVolume => c.volume_m3,
+                Key::HullMass => c.mass_kg,
+                Key::HullGM => c.gm_m,
+                Key::HullGML => c.gml_m,
+                Key::NaturalPeriod(i) if i < 4 => c.natural_period_s[i],
+                other => return Err(format!("{}: no value for key {other:?}", var.name)),
+            };
+            Ok(Value::Real(v))
+        }
+    }
+}

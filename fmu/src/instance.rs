@@ -1,0 +1,493 @@
+//! One FMU instance: the FMI 2.0 Co-Simulation state machine, the store of parameter and input
+//! values (indexed like the variable table), the running simulation, logging through the
+//! importer's callback, and the buffers behind returned strings.
+//!
+//! States (FMI 2.0 section 4.2.4): Instantiated -> (fmi2EnterInitializationMode)
+//! InitializationMode -> (fmi2ExitInitializationMode) StepComplete <-> fmi2DoStep;
+//! StepFailed after a step that returned Discard; Terminated after fmi2Terminate; Error after
+//! a failure that leaves the instance unusable (initialisation that cannot build the ship);
+//! Fatal after a panic. An illegal call, or a value that is rejected, logs and returns
+//! fmi2Error without changing anything: the instance stays usable. fmi2Reset returns to
+//! Instantiated with start values from every state but Fatal.
+//!
+//! Logging: messages go to the importer's logger as printf formats (every % doubled), with the
+//! FMU log categories. Errors and discards are always reported; warnings and events only when
+//! debug logging is on and their category is enabled.
+
+use crate::simulation::{self, Built, Simulation};
+use crate::{fmi2ComponentEnvironment, fmi2Status, Logger};
+use foilhull_model_description::{variables, Causality, Key, Start};
+use std::ffi::CString;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+/// A value of the store.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+impl Value {
+    fn from_start(start: Start) -> Self {
+        match start {
+            Start::Real(v) => Value::Real(v),
+            Start::Integer(v) => Value::Integer(v),
+            Start::Boolean(v) => Value::Boolean(v),
+            Start::String(v) => Value::String(v.to_string()),
+        }
+    }
+}
+
+/// Values of the variables that have one of their own (parameters and inputs), indexed like
+/// `variables()`; outputs and calculated parameters hold `None` (they come from the ship).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParameterStore {
+    values: Vec<Option<Value>>,
+}
+
+impl ParameterStore {
+    /// Every variable at its start value.
+    pub fn start_values() -> Self {
+        let values = variables()
+            .iter()
+            .map(|v| match v.causality {
+                Causality::Parameter | Causality::Input => v.start.map(Value::from_start),
+                Causality::CalculatedParameter | Causality::Output => None,
+            })
+            .collect();
+        Self { values }
+    }
+
+    pub fn len(&self) -> usize {
+        self.values.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+
+    pub fn get(&self, index: usize) -> Option<&Value> {
+        self.values.get(index).and_then(Option::as_ref)
+    }
+
+    pub fn set(&mut self, index: usize, value: Value) {
+        if let Some(slot) = self.values.get_mut(index) {
+            *slot = Some(value);
+        }
+    }
+
+    pub fn get_by_key(&self, key: Key) -> Option<&Value> {
+        let index = variables().iter().position(|v| v.key == key)?;
+        self.get(index)
+    }
+
+    /// The external force and moments of the four input variables.
+    pub fn external_force(&self) -> [f64; 4] {
+        [0, 1, 2, 3].map(|i| match self.get_by_key(Key::ExternalForce(i)) {
+            Some(Value::Real(v)) => *v,
+            _ => 0.0,
+        })
+    }
+
+    /// Whether the parameters (not the inputs) equal those of `other`: then the same ship
+    /// would be built. Compared bit for bit, so that -0.0 and 0.0 count as different builds.
+    pub fn same_parameters(&self, other: &ParameterStore) -> bool {
+        variables().iter().enumerate().all(|(i, var)| {
+            var.causality != Causality::Parameter || same_value(self.get(i), other.get(i))
+        })
+    }
+}
+
+fn same_value(a: Option<&Value>, b: Option<&Value>) -> bool {
+    match (a, b) {
+        (Some(Value::Real(x)), Some(Value::Real(y))) => x.to_bits() == y.to_bits(),
+        (a, b) => a == b,
+    }
+}
+
+/// The FMI 2.0 Co-Simulation states.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    StepCanceled,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+impl Phase {
+    pub fn code(self) -> u8 {
+        self as u8
+    }
+
+    pub fn from_code(code: u8) -> Option<Self> {
+        use Phase::*;
+        [
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            StepFailed,
+            StepCanceled,
+            Terminated,
+            Error,
+            Fatal,
+        ]
+        .into_iter()
+        .find(|p| p.code() == code)
+    }
+}
+
+/// Status of a call, converted to fmi2Status at the boundary.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+}
+
+impl Status {
+    pub fn code(self) -> fmi2Status {
+        self as fmi2Status
+    }
+}
+
+/// The log categories of the modelDescription, in its order.
+pub const LOG_CATEGORIES: [&str; 6] = [
+    "logAll",
+    "logError",
+    "logWarning",
+    "logStatusDiscard",
+    "logStatusError",
+    "logEvents",
+];
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Category {
+    Error = 1,
+    Warning = 2,
+    StatusDiscard = 3,
+    StatusError = 4,
+    Events = 5,
+}
+
+/// The experiment of fmi2SetupExperiment.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Experiment {
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub tolerance: Option<f64>,
+}
+
+impl Default for Experiment {
+    fn default() -> Self {
+        Self {
+            start_time: 0.0,
+            stop_time: None,
+            tolerance: None,
+        }
+    }
+}
+
+/// Everything an FMU state captures: the state machine, the values, the experiment, the
+/// running simulation.
+#[derive(Debug, Clone)]
+pub struct Core {
+    pub phase: Phase,
+    pub values: ParameterStore,
+    pub experiment: Experiment,
+    /// Current communication point (s).
+    pub time: f64,
+    pub simulation: Option<Simulation>,
+    pub last_successful_time: f64,
+    /// The simulation cannot continue (a step failed).
+    pub terminated: bool,
+}
+
+impl Core {
+    pub fn fresh() -> Self {
+        Self {
+            phase: Phase::Instantiated,
+            values: ParameterStore::start_values(),
+            experiment: Experiment::default(),
+            time: 0.0,
+            simulation: None,
+            last_successful_time: 0.0,
+            terminated: false,
+        }
+    }
+}
+
+/// The importer's logger and environment. The environment pointer is never dereferenced, only
+/// passed back to the logger.
+struct Callbacks {
+    logger: Logger,
+    environment: fmi2ComponentEnvironment,
+}
+
+// SAFETY: the FMU never dereferences the environment; the standard lets an importer call an
+// instance from any thread (one call at a time), and the callbacks go with the instance.
+unsafe impl Send for Callbacks {}
+
+/// Marks a live instance (checked on every call to catch foreign pointers).
+pub const INSTANCE_MAGIC: u64 = 0x466f_696c_4875_6c6c; // "FoilHull"
+
+pub struct Instance {
+    magic: u64,
+    name: String,
+    name_c: CString,
+    callbacks: Callbacks,
+    logging_on: bool,
+    categories: [bool; 6],
+    pub core: Core,
+    /// The last build, reused when the parameters have not changed (Reset, FMU states).
+    cache: Option<Arc<Built>>,
+    resources: Result<Option<PathBuf>, String>,
+    /// Strings handed out by fmi2GetString, valid until the next call that returns strings.
+    pub strings: Vec<CString>,
+}
+
+fn c_string_lossy(s: &str) -> CString {
+    CString::new(s.replace('\0', "?")).unwrap_or_default()
+}
+
+impl Instance {
+    /// A new instance (name, logger and resource location already checked by the caller).
+    pub fn new(
+        name: &str,
+        logger: Logger,
+        environment: fmi2ComponentEnvironment,
+        resource_location: Option<&str>,
+        logging_on: bool,
+    ) -> Self {
+        let resources = match resource_location.map(simulation::parse_resource_uri) {
+            None | Some(Ok(None)) => Ok(simulation::own_resources_dir()),
+            Some(Ok(Some(dir))) => Ok(Some(dir)),
+            Some(Err(e)) => match simulation::own_resources_dir() {
+                Some(dir) => Ok(Some(dir)),
+                None => Err(e),
+            },
+        };
+        Self {
+            magic: INSTANCE_MAGIC,
+            name: name.to_string(),
+            name_c: c_string_lossy(name),
+            callbacks: Callbacks {
+                logger,
+                environment,
+            },
+            logging_on,
+            categories: [true; 6],
+            core: Core::fresh(),
+            cache: None,
+            resources,
+            strings: Vec::new(),
+        }
+    }
+
+    pub fn is_live(&self) -> bool {
+        self.magic == INSTANCE_MAGIC
+    }
+
+    /// Marks the memory as no longer an instance (just before it is freed).
+    pub fn retire(&mut self) {
+        self.magic = 0;
+    }
+
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    pub fn phase(&self) -> Phase {
+        self.core.phase
+    }
+
+    // --- logging ------------------------------------------------------------------------
+
+    /// Sends `message` (plain text; % is escaped here) to the importer's logger.
+    pub fn log(&self, status: Status, category: Category, message: &str) {
+        let always = matches!(status, Status::Error | Status::Fatal | Status::Discard);
+        let enabled = self.logging_on && self.categories[category as usize];
+        if !(always || enabled) {
+            return;
+        }
+        send_log(
+            self.callbacks.logger,
+            self.callbacks.environment,
+            &self.name_c,
+            status,
+            LOG_CATEGORIES[category as usize],
+            message,
+        );
+    }
+
+    /// Logs an error of `function` and returns Error; the state does not change.
+    pub fn reject(&self, function: &str, message: &str) -> Status {
+        self.log(
+            Status::Error,
+            Category::StatusError,
+            &format!("{function}: {message}"),
+        );
+        Status::Error
+    }
+
+    /// Logs an error of `function`, enters the Error state and returns Error.
+    pub fn fail(&mut self, function: &str, message: &str) -> Status {
+        self.core.phase = Phase::Error;
+        self.reject(function, message)
+    }
+
+    /// Ok if the current state is one of `allowed`, else a logged Error.
+    pub fn require(&self, function: &str, allowed: &[Phase]) -> Result<(), Status> {
+        if allowed.contains(&self.core.phase) {
+            Ok(())
+        } else {
+            Err(self.reject(
+                function,
+                &format!(
+                    "illegal call in state {:?} (allowed in {:?})",
+                    self.core.phase, allowed
+                ),
+            ))
+        }
+    }
+
+    /// fmi2SetDebugLogging.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
+        if categories.is_empty() {
+            self.logging_on = on;
+            self.categories = [true; 6];
+            return Status::Ok;
+        }
+        let mut indices = Vec::new();
+        for c in categories {
+            match LOG_CATEGORIES.iter().position(|k| k == c) {
+                Some(i) => indices.push(i),
+                None => {
+                    return self.reject(
+                        "fmi2SetDebugLogging",
+                        &format!("unknown log category \"{c}\" (known: {LOG_CATEGORIES:?})"),
+                    )
+                }
+            }
+        }
+        if on {
+            if !self.logging_on {
+                // Logging switched on for these categories only.
+                self.categories = [false; 6];
+            }
+            self.logging_on = true;
+        }
+        for i in indices {
+            if i == 0 {
+                self.categories = [on; 6];
+            } else {
+                self.categories[i] = on;
+            }
+        }
+        Status::Ok
+    }
+
+    // --- the simulation -----------------------------------------------------------------
+
+    pub fn resources_dir(&self) -> Result<Option<PathBuf>, String> {
+        self.resources.clone()
+    }
+
+    /// The build for `values`: the cached one if its parameters are the same, else a new one.
+    pub fn build_for(&mut self, values: &ParameterStore) -> Result<Arc<Built>, String> {
+        if let Some(built) = &self.cache {
+            if built.parameters.same_parameters(values) {
+                return Ok(Arc::clone(built));
+            }
+        }
+        let resources = self.resources_dir();
+        let needs_resources = matches!(
+            values.get_by_key(Key::HullDatabase),
+            Some(Value::String(s)) if !s.is_empty() && !std::path::Path::new(s).is_absolute()
+        );
+        let dir = match (resources, needs_resources) {
+            (Err(e), true) => return Err(e),
+            (Ok(dir), _) => dir,
+            (Err(_), false) => None,
+        };
+        let started = std::time::Instant::now();
+        let built = Arc::new(simulation::build(values, dir.as_deref())?);
+        self.log(
+            Status::Ok,
+            Category::Events,
+            &format!(
+                "built the ship in {:.3} s ({} radiation and memory states)",
+                started.elapsed().as_secs_f64(),
+                built.initial_ship.state().len() - 8
+            ),
+        );
+        self.cache = Some(Arc::clone(&built));
+        Ok(built)
+    }
+
+    /// Makes sure a simulation of the current parameters exists (initialisation mode and
+    /// fmi2ExitInitializationMode): rebuilt when a parameter changed since the last build.
+    pub fn ensure_simulation(&mut self) -> Result<(), String> {
+        let current = self
+            .core
+            .simulation
+            .as_ref()
+            .is_some_and(|s| s.built.parameters.same_parameters(&self.core.values));
+        if !current {
+            let values = self.core.values.clone();
+            let built = self.build_for(&values)?;
+            self.core.simulation = Some(Simulation::start(built));
+        }
+        self.apply_inputs()
+    }
+
+    /// Passes the input values to the ship.
+    pub fn apply_inputs(&mut self) -> Result<(), String> {
+        let force = self.core.values.external_force();
+        if let Some(sim) = self.core.simulation.as_mut() {
+            sim.ship
+                .set_external_force(force)
+                .map_err(|e| e.to_string())?;
+        }
+        Ok(())
+    }
+
+    /// fmi2Reset: back to Instantiated with start values (the build cache is kept).
+    pub fn reset(&mut self) {
+        self.core = Core::fresh();
+        self.strings.clear();
+    }
+}
+
+/// Calls the logger with `message` escaped for printf. `environment` is only passed on.
+#[allow(clippy::not_unsafe_ptr_arg_deref)]
+pub fn send_log(
+    logger: Logger,
+    environment: fmi2ComponentEnvironment,
+    instance_name: &CString,
+    status: Status,
+    category: &str,
+    message: &str,
+) {
+    let category = c_string_lossy(category);
+    let message = c_string_lossy(&message.replace('%', "%%"));
+    // SAFETY: the logger is the importer's callback; every string is NUL-terminated and
+    // lives until the call returns.
+    unsafe {
+        logger(
+            environment,
+            instance_name.as_ptr(),
+            status.code(),
+            category.as_ptr(),
+            message.as_ptr(),
+        );
+    }
+}

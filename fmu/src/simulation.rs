@@ -1,0 +1,366 @@
+//! The physics behind the FMU: built from the parameter store at fmi2ExitInitializationMode
+//! (or earlier, when an importer reads outputs in initialisation mode), stepped by fmi2DoStep.
+//!
+//! Build: `hull.preset` "seed2013" -> `Hull::default_ship()`; hydrodynamics from built-in strip
+//! theory (`hull.database` empty) or a WAMIT database (`hull.database`: a prefix of .1/.3/.hst
+//! files, absolute or relative to the FMU's resources directory); `radiation::fit_database`
+//! with the ship's fit options; the sea from `wave.kind`; `Ship::new` with `solver.step`.
+//! `water.depth` 0 is deep water. Ship time 0 is the experiment's start time.
+//!
+//! The resource location is parsed per fmi-notes.md item 1 (NULL, "", `file:///a%20b/res`,
+//! `file:/a b/res`, `file:////a/res`, `file://localhost/a/res`, trailing slash or not); when it
+//! is absent, the directory `<fmu>/binaries/linux64/../../resources` next to this shared
+//! library (found with dladdr) is used. It is only needed when a database is relative.
+
+use crate::instance::{ParameterStore, Value};
+use foilhull_model::dof::SHIP_DOFS;
+use foilhull_model::frequency_domain::natural_frequency;
+use foilhull_model::hull::Hull;
+use foilhull_model::radiation::fit_database;
+use foilhull_model::ship::{radiation_fit_options, Ship, ShipDefinition, TimeDomainOptions};
+use foilhull_model::strip::{hydro_database, StripOptions};
+use foilhull_model::water::Water;
+use foilhull_model::waves::{SeaState, Spectrum, WaveField};
+use foilhull_model_description::Key;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// Calculated parameters of a built ship.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Calculated {
+    pub volume_m3: f64,
+    pub mass_kg: f64,
+    pub gm_m: f64,
+    pub gml_m: f64,
+    /// Undamped natural periods (s) of sway (NaN: no restoring), heave, roll, pitch.
+    pub natural_period_s: [f64; 4],
+}
+
+/// What a build produced from one set of parameter values: immutable, shared by every
+/// simulation (and FMU state) started from it.
+#[derive(Debug)]
+pub struct Built {
+    /// The parameter values it was built from.
+    pub parameters: ParameterStore,
+    pub calculated: Calculated,
+    /// The ship at rest at ship time 0.
+    pub initial_ship: Ship,
+}
+
+/// A running simulation: the shared build and the ship that moves.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    pub built: Arc<Built>,
+    pub ship: Ship,
+}
+
+impl Simulation {
+    pub fn start(built: Arc<Built>) -> Self {
+        let ship = built.initial_ship.clone();
+        Self { built, ship }
+    }
+}
+
+fn real(p: &ParameterStore, key: Key) -> f64 {
+    match p.get_by_key(key) {
+        Some(Value::Real(v)) => *v,
+        _ => f64::NAN,
+    }
+}
+
+fn integer(p: &ParameterStore, key: Key) -> i32 {
+    match p.get_by_key(key) {
+        Some(Value::Integer(v)) => *v,
+        _ => -1,
+    }
+}
+
+fn string(p: &ParameterStore, key: Key) -> String {
+    match p.get_by_key(key) {
+        Some(Value::String(v)) => v.clone(),
+        _ => String::new(),
+    }
+}
+
+/// The hull of a preset name.
+pub fn hull_preset(name: &str) -> Result<Hull, String> {
+    match name {
+        "seed2013" => Hull::default_ship().map_err(|e| e.to_string()),
+        other => Err(format!(
+            "hull.preset = \"{other}\" is unknown (known presets: seed2013)"
+        )),
+    }
+}
+
+/// The sea of the wave parameters.
+pub fn sea_state(p: &ParameterStore) -> Result<SeaState, String> {
+    let heading_rad = real(p, Key::WaveHeading);
+    let (hs_m, tp_s) = (real(p, Key::WaveHs), real(p, Key::WaveTp));
+    let spectrum = match integer(p, Key::WaveSpectrum) {
+        0 => Spectrum::Bretschneider { hs_m, tp_s },
+        1 => {
+            let gamma = real(p, Key::WaveGamma);
+            Spectrum::Jonswap {
+                hs_m,
+                tp_s,
+                gamma: if gamma == 0.0 { None } else { Some(gamma) },
+            }
+        }
+        s => return Err(format!("wave.spectrum = {s} is unknown (0 or 1)")),
+    };
+    let components = integer(p, Key::WaveComponents);
+    let seed = integer(p, Key::WaveSeed);
+    if components < 1 || seed < 0 {
+        return Err(format!(
+            "wave.components = {components} must be >= 1 and wave.seed = {seed} >= 0"
+        ));
+    }
+    let (components, seed) = (components as usize, seed as u64);
+    match integer(p, Key::WaveKind) {
+        0 => Ok(SeaState::Calm),
+        1 => Ok(SeaState::Regular {
+            amplitude_m: real(p, Key::WaveAmplitude),
+            period_s: real(p, Key::WavePeriod),
+            heading_rad,
+        }),
+        2 => Ok(SeaState::LongCrested {
+            spectrum,
+            heading_rad,
+            components,
+            seed,
+        }),
+        3 => Ok(SeaState::ShortCrested {
+            spectrum,
+            heading_rad,
+            spreading_s: real(p, Key::WaveSpreading),
+            components,
+            seed,
+        }),
+        k => Err(format!("wave.kind = {k} is unknown (0..3)")),
+    }
+}
+
+/// Water of the parameters: depth 0 is deep water.
+pub fn water(p: &ParameterStore) -> Result<Water, String> {
+    let depth = real(p, Key::WaterDepth);
+    let depth = if depth == 0.0 { f64::INFINITY } else { depth };
+    Water::new(real(p, Key::WaterDensity), depth).map_err(|e| e.to_string())
+}
+
+/// The database path of `hull.database`: absolute, or relative to the resources directory.
+pub fn database_path(database: &str, resources: Option<&Path>) -> Result<PathBuf, String> {
+    let path = Path::new(database);
+    if path.is_absolute() {
+        return Ok(path.to_path_buf());
+    }
+    match resources {
+        Some(dir) => Ok(dir.join(path)),
+        None => Err(format!(
+            "hull.database = \"{database}\" is relative but no resource location is known \
+             (none was given and the FMU's own resources directory was not found)"
+        )),
+    }
+}
+
+/// Builds the ship of `parameters` (this is the expensive part of initialisation).
+pub fn build(parameters: &ParameterStore, resources: Option<&Path>) -> Result<Built, String> {
+    let speed = real(parameters, Key::ShipSpeed);
+    let water = water(parameters)?;
+    let hull = hull_preset(&string(parameters, Key::HullPreset))?;
+    let database = string(parameters, Key::HullDatabase);
+    let db = if database.is_empty() {
+        let options = StripOptions {
+            water,
+            ..StripOptions::default_for(&hull, speed)
+        };
+        hydro_database(&hull, &options).map_err(|e| format!("strip theory: {e}"))?
+    } else {
+        let path = database_path(&database, resources)?;
+        foilhull_model::wamit::read_database(&path, &water, 1.0)
+            .map_err(|e| format!("hull.database: {e}"))?
+    };
+    let hydrostatics = hull.hydrostatics(&water);
+    let mass_kg = hull.mass.mass_kg;
+    let def = ShipDefinition::new(
+        hull,
+        db,
+        water,
+        speed,
+        real(parameters, Key::HullRollDampingRatio),
+    )
+    .map_err(|e| e.to_string())?;
+    let mut natural_period_s = [f64::NAN; 4];
+    for (dof, period) in natural_period_s.iter_mut().enumerate().skip(1) {
+        let w = natural_frequency(&def, dof).map_err(|e| e.to_string())?;
+        *period = 2.0 * std::f64::consts::PI / w;
+    }
+    let radiation = fit_database(&def.database, &SHIP_DOFS, &radiation_fit_options())
+        .map_err(|e| format!("radiation fit: {e}"))?;
+    let sea = sea_state(parameters)?;
+    let waves = WaveField::new(&sea, &def.water, speed, real(parameters, Key::WaveRampTime))
+        .map_err(|e| e.to_string())?;
+    let options = TimeDomainOptions {
+        solver_step_s: real(parameters, Key::SolverStep),
+        ..TimeDomainOptions::default()
+    };
+    let initial_ship = Ship::new(&def, &radiation, waves, options).map_err(|e| e.to_string())?;
+    Ok(Built {
+        parameters: parameters.clone(),
+        calculated: Calculated {
+            volume_m3: hydrostatics.volume_m3,
+            mass_kg,
+            gm_m: hydrostatics.gm_m,
+            gml_m: hydrostatics.gml_m,
+            natural_period_s,
+        },
+        initial_ship,
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Resource location
+// ---------------------------------------------------------------------------------------------
+
+fn hex_digit(b: u8) -> Option<u8> {
+    match b {
+        b'0'..=b'9' => Some(b - b'0'),
+        b'a'..=b'f' => Some(b - b'a' + 10),
+        b'A'..=b'F' => Some(b - b'A' + 10),
+        _ => None,
+    }
+}
+
+/// Decodes %XX escapes; a malformed escape is kept literally.
+fn percent_decode(s: &str) -> Vec<u8> {
+    let b = s.as_bytes();
+    let mut out = Vec::with_capacity(b.len());
+    let mut i = 0;
+    while i < b.len() {
+        if b[i] == b'%' && i + 2 < b.len() {
+            if let (Some(h), Some(l)) = (hex_digit(b[i + 1]), hex_digit(b[i + 2])) {
+                out.push(h * 16 + l);
+                i += 3;
+                continue;
+            }
+        }
+        out.push(b[i]);
+        i += 1;
+    }
+    out
+}
+
+/// The local directory of a resource-location URI, or `Ok(None)` for "" (no location).
+/// Accepts `file:` URIs with an empty or `localhost` authority, `file:/path`, any number of
+/// leading slashes, and a plain absolute path.
+pub fn parse_resource_uri(uri: &str) -> Result<Option<PathBuf>, String> {
+    use std::os::unix::ffi::OsStringExt;
+    let uri = uri.trim();
+    if uri.is_empty() {
+        return Ok(None);
+    }
+    let rest = if uri.len() >= 5 && uri[..5].eq_ignore_ascii_case("file:") {
+        &uri[5..]
+    } else if uri.starts_with('/') {
+        uri
+    } else {
+        return Err(format!(
+            "resource location \"{uri}\" is not a file: URI or an absolute path"
+        ));
+    };
+    let path = if let Some(after) = rest.strip_prefix("//") {
+        if after.starts_with('/') {
+            after // file:///a or file:////a
+        } else if after.len() >= 9 && after[..9].eq_ignore_ascii_case("localhost") {
+            &after[9..]
+        } else {
+            return Err(format!(
+                "resource location \"{uri}\" names a remote host; only local files are supported"
+            ));
+        }
+    } else {
+        rest
+    };
+    let path = path.trim_start_matches('/');
+    let mut bytes = b"/".to_vec();
+    bytes.extend(percent_decode(path));
+    let path = PathBuf::from(std::ffi::OsString::from_vec(bytes));
+    Ok(Some(path))
+}
+
+/// `<fmu>/resources` from the location of this shared library:
+/// `<fmu>/binaries/linux64/FoilHull.so` -> `<fmu>/resources`, if that directory exists.
+pub fn own_resources_dir() -> Option<PathBuf> {
+    let library = own_library_path()?;
+    let dir = library.parent()?.parent()?.parent()?.join("resources");
+    dir.is_dir().then_some(dir)
+}
+
+fn own_library_path() -> Option<PathBuf> {
+    use std::os::unix::ffi::OsStrExt;
+    let mut info: libc::Dl_info = unsafe { std::mem::zeroed() };
+    let address = own_resources_dir as *const libc::c_void;
+    // SAFETY: dladdr only reads the address and fills `info`.
+    let found = unsafe { libc::dladdr(address, &mut info) };
+    if found == 0 || info.dli_fname.is_null() {
+        return None;
+    }
+    // SAFETY: dli_fname is a NUL-terminated string owned by the dynamic loader.
+    let name = unsafe { std::ffi::CStr::from_ptr(info.dli_fname) };
+    let path = Path::new(std::ffi::OsStr::from_bytes(name.to_bytes()));
+    std::fs::canonicalize(path).ok()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn resource_uris_of_fmi_notes_item_1() {
+        let p = |s: &str| {
+            parse_resource_uri(s)
+                .unwrap()
+                .map(|p| p.display().to_string())
+        };
+        assert_eq!(p(""), None);
+        assert_eq!(p("file:///a%20b/res").as_deref(), Some("/a b/res"));
+        assert_eq!(p("file:///a%20b/res/").as_deref(), Some("/a b/res/"));
+        assert_eq!(p("file:/a b/res").as_deref(), Some("/a b/res"));
+        assert_eq!(p("file:////a/res").as_deref(), Some("/a/res"));
+        assert_eq!(p("file://localhost/a/res").as_deref(), Some("/a/res"));
+        assert_eq!(p("FILE://LOCALHOST/a/res/").as_deref(), Some("/a/res/"));
+        assert_eq!(p("/plain/path").as_deref(), Some("/plain/path"));
+        assert_eq!(p("file:///x%2").as_deref(), Some("/x%2"));
+        assert!(parse_resource_uri("file://server/share").is_err());
+        assert!(parse_resource_uri("http://x/y").is_err());
+        // Trailing slash or not: the same directory.
+        assert_eq!(
+            parse_resource_uri("file:///a/res/")
+                .unwrap()
+                .unwrap()
+                .join("f"),
+            parse_resource_uri("file:///a/res")
+                .unwrap()
+                .unwrap()
+                .join("f")
+        );
+    }
+
+    #[test]
+    fn relative_database_needs_a_location() {
+        assert!(database_path("ship", None).is_err());
+        assert_eq!(
+            database_path("db/ship", Some(Path::new("/r"))).unwrap(),
+            PathBuf::from("/r/db/ship")
+        );
+        assert_eq!(
+            database_path("/abs/ship", None).unwrap(),
+            PathBuf::from("/abs/ship")
+        );
+    }
+
+    #[test]
+    fn unknown_hull_preset_is_an_error() {
+        let e = hull_preset("titanic").unwrap_err();
+        assert!(e.contains("hull.preset") && e.contains("titanic"), "{e}");
+    }
+}
