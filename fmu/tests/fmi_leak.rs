@@ -74,4 +74,32 @@ fn thousand_instantiate_free_cycles_leak_nothing() {
         after - before
     );
     assert_eq!(after, before, "bytes leaked over 1000 cycles");
+    // With the ship (release only: a build takes ~27 s in debug): instantiate, initialise,
+    // step, take and restore a state, free. The first cycle warms up.
+    if cfg!(debug_assertions) {
+        println!("cycles with the ship skipped in debug (run with --release)");
+        return;
+    }
+    let ship_cycle = || {
+        let fmu = Fmu::new("ship");
+        fmu.init();
+        run(&fmu, 0.0, 0.05, 20);
+        let mut st: fmi2FMUstate = null_mut();
+        unsafe {
+            assert_eq!(fmi2GetFMUstate(fmu.c, &mut st), fmi2OK);
+            assert_eq!(fmi2SetFMUstate(fmu.c, st), fmi2OK);
+            assert_eq!(fmi2FreeFMUstate(fmu.c, &mut st), fmi2OK);
+        }
+    };
+    ship_cycle();
+    let before = LIVE_BYTES.load(Ordering::SeqCst);
+    for _ in 0..3 {
+        ship_cycle();
+    }
+    let after = LIVE_BYTES.load(Ordering::SeqCst);
+    println!(
+        "live heap bytes after 3 cycles with the ship: {:+}",
+        after - before
+    );
+    assert_eq!(after, before, "bytes leaked over cycles with the ship");
 }
