@@ -493,3 +493,166 @@ fn serialised_parameters_round_trip_and_corrupt_bytes_are_rejected() {
     let p = junk.as_mut_ptr() as fmi2FMUstate;
     assert_eq!(unsafe { fmi2SetFMUstate(b.c, p) }, fmi2Error);
 }
+
+/// The built cdylib (target/<profile>/libfoilhull_fmu.so next to the deps/ of this test).
+fn cdylib_path() -> std::path::PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    exe.parent()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .join("libfoilhull_fmu.so")
+}
+
+const FMI2_FUNCTIONS: [&str; 34] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
+
+#[test]
+fn the_cdylib_exports_exactly_the_fmi2_functions() {
+    let path = cdylib_path();
+    assert!(path.exists(), "{} not built", path.display());
+    // Every FMI 2.0 common and Co-Simulation function resolves (as FMPy resolves them).
+    let p = cstr(&path.display().to_string());
+    let handle = unsafe { libc::dlopen(p.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
+    assert!(!handle.is_null());
+    for name in FMI2_FUNCTIONS {
+        let n = cstr(name);
+        assert!(
+            !unsafe { libc::dlsym(handle, n.as_ptr()) }.is_null(),
+            "{name}"
+        );
+    }
+    let version: extern "C" fn() -> *const libc::c_char =
+        unsafe { std::mem::transmute(libc::dlsym(handle, c"fmi2GetVersion".as_ptr())) };
+    assert_eq!(
+        unsafe { std::ffi::CStr::from_ptr(version()) }
+            .to_str()
+            .unwrap(),
+        "2.0"
+    );
+    unsafe { libc::dlclose(handle) };
+    // And nothing else is exported (version script), per the dynamic symbol table.
+    let Ok(out) = std::process::Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(&path)
+        .output()
+    else {
+        println!("nm not available: export list not checked");
+        return;
+    };
+    let text = String::from_utf8_lossy(&out.stdout);
+    let mut exported: Vec<&str> = text
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2))
+        .collect();
+    exported.sort();
+    let mut expected = FMI2_FUNCTIONS.to_vec();
+    expected.sort();
+    assert_eq!(exported, expected);
+}
+
+#[test]
+fn without_a_resource_location_the_fmus_own_resources_directory_is_used() {
+    // A packaged layout: <fmu>/binaries/linux64/FoilHull.so and <fmu>/resources.
+    let root = std::env::temp_dir().join(format!("foilhull fake fmu {}", std::process::id()));
+    let bin = root.join("binaries/linux64");
+    std::fs::create_dir_all(&bin).unwrap();
+    std::fs::create_dir_all(root.join("resources")).unwrap();
+    std::fs::copy(cdylib_path(), bin.join("FoilHull.so")).unwrap();
+    let root = std::fs::canonicalize(&root).unwrap();
+    let lib = cstr(&bin.join("FoilHull.so").display().to_string());
+    let handle = unsafe { libc::dlopen(lib.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
+    assert!(!handle.is_null());
+    let sym = |name: &std::ffi::CStr| {
+        let p = unsafe { libc::dlsym(handle, name.as_ptr()) };
+        assert!(!p.is_null());
+        p
+    };
+    type Instantiate = unsafe extern "C" fn(
+        fmi2String,
+        fmi2Type,
+        fmi2String,
+        fmi2String,
+        *const fmi2CallbackFunctions,
+        fmi2Boolean,
+        fmi2Boolean,
+    ) -> fmi2Component;
+    type OneArg = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
+    type SetString = unsafe extern "C" fn(
+        fmi2Component,
+        *const fmi2ValueReference,
+        usize,
+        *const fmi2String,
+    ) -> fmi2Status;
+    type Setup =
+        unsafe extern "C" fn(fmi2Component, fmi2Boolean, f64, f64, fmi2Boolean, f64) -> fmi2Status;
+    type Free = unsafe extern "C" fn(fmi2Component);
+    unsafe {
+        let instantiate: Instantiate = std::mem::transmute(sym(c"fmi2Instantiate"));
+        let set_string: SetString = std::mem::transmute(sym(c"fmi2SetString"));
+        let setup: Setup = std::mem::transmute(sym(c"fmi2SetupExperiment"));
+        let enter: OneArg = std::mem::transmute(sym(c"fmi2EnterInitializationMode"));
+        let exit: OneArg = std::mem::transmute(sym(c"fmi2ExitInitializationMode"));
+        let free: Free = std::mem::transmute(sym(c"fmi2FreeInstance"));
+        let log = Box::<Log>::default();
+        let cb = callbacks(&*log as *const Log as *mut libc::c_void);
+        let g = cstr(&guid());
+        let c = instantiate(
+            c"x".as_ptr(),
+            fmi2CoSimulation,
+            g.as_ptr(),
+            null(),
+            &cb,
+            0,
+            0,
+        );
+        assert!(!c.is_null());
+        let r = vr("hull.database");
+        let db = cstr("db/missing");
+        let p = db.as_ptr();
+        assert_eq!(set_string(c, &r, 1, &p), fmi2OK);
+        assert_eq!(setup(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(enter(c), fmi2OK);
+        assert_eq!(exit(c), fmi2Error); // the file does not exist ...
+        let expected = root.join("resources/db/missing").display().to_string();
+        // ... but it was looked for in <fmu>/resources.
+        assert!(log.contains(&expected), "{expected}: {:?}", log.all());
+        free(c);
+        libc::dlclose(handle);
+    }
+    std::fs::remove_dir_all(&root).unwrap();
+}

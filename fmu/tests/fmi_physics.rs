@@ -763,3 +763,86 @@ fn step_sizes_from_1e_6_to_10_s_agree_with_a_fine_step_reference() {
     println!("worst over all step sizes: {worst_all:.2e}");
     unsafe { assert_eq!(fmi2FreeFMUstate(fmu.c, &mut start), fmi2OK) };
 }
+
+#[test]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "needs --release: the ship build takes ~27 s in debug"
+)]
+fn wamit_database_relative_to_resource_uris_with_spaces() {
+    // resources/db/ship.{1,3,hst} in a directory whose name has spaces.
+    let root = std::env::temp_dir().join(format!("foilhull fmu test {}", std::process::id()));
+    let res = root.join("res dir");
+    std::fs::create_dir_all(res.join("db")).unwrap();
+    let data = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../model/tests/data/wamit/default_ship");
+    for ext in ["1", "3", "hst"] {
+        std::fs::copy(
+            data.join(format!("ship.{ext}")),
+            res.join(format!("db/ship.{ext}")),
+        )
+        .unwrap();
+    }
+    let plain = res.display().to_string();
+    let encoded = plain.replace(' ', "%20");
+    let mut periods = Vec::new();
+    for uri in [
+        format!("file://{encoded}/"),
+        format!("file://localhost{encoded}"),
+    ] {
+        let fmu = Fmu::with_location("w", Some(&uri));
+        assert_eq!(fmu.set_string("hull.database", "db/ship"), fmi2OK);
+        let t = std::time::Instant::now();
+        fmu.init();
+        println!("{uri}: WAMIT build {:.2} s", t.elapsed().as_secs_f64());
+        run(&fmu, 0.0, 0.05, 200);
+        assert!(fmu.get_reals(&output_refs()).iter().all(|v| v.is_finite()));
+        assert_ne!(fmu.get_real("ship.heave"), 0.0);
+        periods.push(fmu.get_real("hull.naturalPeriod.heave"));
+    }
+    assert_eq!(periods[0], periods[1]);
+    // The same database by absolute path, without any resource location.
+    let fmu = Fmu::new("abs");
+    let absolute = res.join("db/ship").display().to_string();
+    assert_eq!(fmu.set_string("hull.database", &absolute), fmi2OK);
+    fmu.init();
+    assert_eq!(fmu.get_real("hull.naturalPeriod.heave"), periods[0]);
+    let strip = Fmu::new("strip");
+    strip.init();
+    println!(
+        "heave natural period: WAMIT (Capytaine) {:.3} s, strip theory {:.3} s",
+        periods[0],
+        strip.get_real("hull.naturalPeriod.heave")
+    );
+    std::fs::remove_dir_all(&root).unwrap();
+}
+
+#[test]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "needs --release: the ship build takes ~27 s in debug"
+)]
+fn events_are_logged_only_when_debug_logging_enables_them() {
+    let fmu = Fmu::new("log"); // loggingOn = false
+    fmu.init();
+    assert!(fmu.log.all().is_empty(), "{:?}", fmu.log.all());
+    let cat = cstr("logEvents");
+    let p = cat.as_ptr();
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(fmu.c, fmi2True, 1, &p) },
+        fmi2OK
+    );
+    unsafe { assert_eq!(fmi2Reset(fmu.c), fmi2OK) };
+    assert_eq!(fmu.set_real("ship.speed", 4.0), fmi2OK); // a new build
+    fmu.init();
+    let events: Vec<_> = fmu
+        .log
+        .all()
+        .into_iter()
+        .filter(|m| m.category == "logEvents")
+        .collect();
+    assert_eq!(events.len(), 1, "{events:?}");
+    assert_eq!(events[0].status, fmi2OK);
+    assert!(events[0].text.contains("built the ship"));
+    println!("{}", events[0].text);
+}
