@@ -107,9 +107,20 @@ pub fn set_value(
     Ok(())
 }
 
+/// Values computed once per get call (the accelerations cost one excitation sum).
+#[derive(Debug, Default)]
+pub struct ReadCache {
+    acceleration: Option<[f64; 4]>,
+}
+
 /// The value of a variable now. Outputs and calculated parameters need the ship: in
 /// initialisation mode it is built (or rebuilt) from the current parameters.
-pub fn get_value(inst: &mut Instance, vr: u32, var_type: VarType) -> Result<Value, String> {
+pub fn get_value(
+    inst: &mut Instance,
+    vr: u32,
+    var_type: VarType,
+    cache: &mut ReadCache,
+) -> Result<Value, String> {
     let (index, var) = lookup(vr, var_type)?;
     match var.causality {
         Causality::Parameter | Causality::Input => inst
@@ -134,7 +145,9 @@ pub fn get_value(inst: &mut Instance, vr: u32, var_type: VarType) -> Result<Valu
             let v = match var.key {
                 Key::Displacement(i) if i < 4 => ship.displacement()[i],
                 Key::Velocity(i) if i < 4 => ship.velocity()[i],
-                Key::Acceleration(i) if i < 4 => ship.acceleration()[i],
+                Key::Acceleration(i) if i < 4 => cache
+                    .acceleration
+                    .get_or_insert_with(|| ship.acceleration())[i],
                 Key::WaveElevation => ship.wave_elevation(0.0, 0.0),
                 Key::HullVolume => c.volume_m3,
                 Key::HullMass => c.mass_kg,

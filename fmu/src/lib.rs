@@ -223,8 +223,9 @@ fn get_values<T>(
             Err(s) => return s,
         };
         let mut out = Vec::with_capacity(n);
+        let mut cache = dispatch::ReadCache::default();
         for r in refs {
-            match dispatch::get_value(inst, *r, var_type) {
+            match dispatch::get_value(inst, *r, var_type, &mut cache) {
                 Ok(v) => out.push(convert(inst, v)),
                 Err(e) => return inst.reject(function, &e),
             }

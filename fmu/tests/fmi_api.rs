@@ -494,14 +494,28 @@ fn serialised_parameters_round_trip_and_corrupt_bytes_are_rejected() {
     assert_eq!(unsafe { fmi2SetFMUstate(b.c, p) }, fmi2Error);
 }
 
-/// The built cdylib (target/<profile>/libfoilhull_fmu.so next to the deps/ of this test).
+/// The cdylib (target/<profile>/libfoilhull_fmu.so next to the deps/ of this test).
+/// `cargo test` builds only the rlib, so the cdylib is built here once, with the cargo
+/// that runs the tests and the same profile and target directory.
 fn cdylib_path() -> std::path::PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    exe.parent()
-        .unwrap()
-        .parent()
-        .unwrap()
-        .join("libfoilhull_fmu.so")
+    static BUILT: std::sync::OnceLock<std::path::PathBuf> = std::sync::OnceLock::new();
+    BUILT
+        .get_or_init(|| {
+            let exe = std::env::current_exe().unwrap();
+            let profile_dir = exe.parent().unwrap().parent().unwrap().to_path_buf();
+            let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+            let mut cmd = std::process::Command::new(cargo);
+            cmd.args(["build", "-p", "foilhull-fmu", "--lib"]);
+            if !cfg!(debug_assertions) {
+                cmd.arg("--release");
+            }
+            // The target directory of this test binary: <target>/<profile>/deps/<exe>.
+            cmd.env("CARGO_TARGET_DIR", profile_dir.parent().unwrap());
+            let status = cmd.status().expect("run cargo build");
+            assert!(status.success(), "cargo build of the cdylib failed");
+            profile_dir.join("libfoilhull_fmu.so")
+        })
+        .clone()
 }
 
 const FMI2_FUNCTIONS: [&str; 34] = [
