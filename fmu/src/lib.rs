@@ -80,14 +80,9 @@ pub struct fmi2CallbackFunctions {
     pub componentEnvironment: fmi2ComponentEnvironment,
 }
 
-// TEMP until modelDescription::guid lands
-fn model_description_guid() -> String {
-    "{5f0c1a7e-6b3d-4e2a-9c1f-000000000000}".to_string()
-}
-
 /// The GUID this binary accepts in fmi2Instantiate (that of its modelDescription.xml).
 pub fn guid() -> String {
-    model_description_guid()
+    foilhull_model_description::guid()
 }
 
 const TYPES_PLATFORM: &CStr = c"default";
