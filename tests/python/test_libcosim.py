@@ -11,7 +11,7 @@ from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
 
-from conftest import real_outputs, run_steps
+from conftest import real_outputs
 
 STEP_NS = 50_000_000  # 0.05 s
 HS = 3.0  # a non-default input, to show it reaches the model
@@ -33,12 +33,19 @@ def cosim_run(fmu, md, seconds, hs=None):
 
 
 def fmpy_run(new_slave, var, md, seconds, hs):
+    """The same run through FMPy, with libcosim's communication points: integer nanoseconds
+    converted to seconds as double(ns) / 1e9, and each step size the difference of two such
+    points (libcosim's duration conversion), so both importers pass the FMU the same numbers."""
     s = new_slave(name="fmpy")
     s.setReal([var["wave.Hs"].valueReference], [hs])
     s.init()
     outs = [v.valueReference for v in real_outputs(md)]
-    h = STEP_NS * 1e-9
-    return run_steps(s, outs, 0.0, h, round(seconds / h))[-1]
+    n = round(seconds * 1e9 / STEP_NS)
+    for i in range(n):
+        t0 = float(i * STEP_NS) / 1e9
+        t1 = float((i + 1) * STEP_NS) / 1e9
+        s.doStep(currentCommunicationPoint=t0, communicationStepSize=t1 - t0)
+    return s.getReal(outs)
 
 
 def test_libcosim_fixed_step_3600_s_has_finite_outputs(fmu, md):
@@ -51,9 +58,8 @@ def test_libcosim_outputs_equal_fmpy_for_the_same_inputs(fmu, md, var, new_slave
     cosim = cosim_run(fmu, md, 120.0, hs=HS)
     fmpy = fmpy_run(new_slave, var, md, 120.0, HS)
     for v, a, b in zip(real_outputs(md), cosim, fmpy):
-        # Same binary, same inputs, same step size: the communication points differ by ulps
-        # only (libcosim converts nanoseconds), which the FMU does not use for the physics.
-        assert a == pytest.approx(b, rel=1e-12, abs=1e-300), v.name
+        # Same binary, same parameters, same communication points: the same numbers.
+        assert a == b, v.name
 
 
 OSP_SYSTEM_STRUCTURE = """<?xml version="1.0" encoding="utf-8"?>
