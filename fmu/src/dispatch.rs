@@ -101,7 +101,7 @@ pub fn set_value(
     check_settable(var, inst.phase())?;
     validate_value(var, &value)?;
     inst.core.values.set(index, value);
-    if var.causality == Causality::Input {
+    if var.causality == Causality::Input || var.variability == Variability::Tunable {
         inst.apply_inputs()?;
     }
     Ok(())

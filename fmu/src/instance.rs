@@ -16,7 +16,7 @@
 
 use crate::simulation::{self, Built, Simulation};
 use crate::{fmi2ComponentEnvironment, fmi2Status, Logger};
-use foilhull_model_description::{variables, Causality, Key, Start};
+use foilhull_model_description::{variables, Causality, Key, Start, Variability};
 use std::ffi::CString;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -92,12 +92,23 @@ impl ParameterStore {
         })
     }
 
-    /// Whether the parameters (not the inputs) equal those of `other`: then the same ship
-    /// would be built. Compared bit for bit, so that -0.0 and 0.0 count as different builds.
+    /// Whether the fixed parameters (not the tunable ones, not the inputs) equal those of
+    /// `other`: then the same ship would be built. Compared bit for bit, so that -0.0 and 0.0
+    /// count as different builds.
     pub fn same_parameters(&self, other: &ParameterStore) -> bool {
         variables().iter().enumerate().all(|(i, var)| {
-            var.causality != Causality::Parameter || same_value(self.get(i), other.get(i))
+            var.causality != Causality::Parameter
+                || var.variability != Variability::Fixed
+                || same_value(self.get(i), other.get(i))
         })
+    }
+
+    /// The tunable viscous roll damping ratio.
+    pub fn roll_damping_ratio(&self) -> f64 {
+        match self.get_by_key(Key::HullRollDampingRatio) {
+            Some(Value::Real(v)) => *v,
+            _ => 0.0,
+        }
     }
 }
 
@@ -449,12 +460,16 @@ impl Instance {
         self.apply_inputs()
     }
 
-    /// Passes the input values to the ship.
+    /// Passes the input values and the tunable parameters to the ship.
     pub fn apply_inputs(&mut self) -> Result<(), String> {
         let force = self.core.values.external_force();
+        let zeta = self.core.values.roll_damping_ratio();
         if let Some(sim) = self.core.simulation.as_mut() {
             sim.ship
                 .set_external_force(force)
+                .map_err(|e| e.to_string())?;
+            sim.ship
+                .set_roll_damping_ratio(zeta)
                 .map_err(|e| e.to_string())?;
         }
         Ok(())

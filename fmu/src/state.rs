@@ -326,6 +326,9 @@ pub fn deserialize(inst: &mut Instance, bytes: &[u8], guid: &str) -> Result<Core
         sim.ship
             .set_external_force(s.external_force)
             .map_err(|e| format!("ship state: {e}"))?;
+        sim.ship
+            .set_roll_damping_ratio(core.values.roll_damping_ratio())
+            .map_err(|e| format!("ship state: {e}"))?;
         core.simulation = Some(sim);
     }
     Ok(core)

@@ -846,3 +846,47 @@ fn events_are_logged_only_when_debug_logging_enables_them() {
     assert!(events[0].text.contains("built the ship"));
     println!("{}", events[0].text);
 }
+
+#[test]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "needs --release: the ship build takes ~27 s in debug"
+)]
+fn tunable_roll_damping_takes_effect_at_the_next_step() {
+    // Beam seas at the roll natural period: two identical instances until t = 30 s, then one
+    // gets five times the viscous roll damping; its roll must then decay below the other's.
+    let beam = |f: &Fmu| {
+        assert_eq!(f.set_integer("wave.kind", 1), fmi2OK);
+        assert_eq!(f.set_real("wave.period", 5.06), fmi2OK);
+        assert_eq!(
+            f.set_real("wave.heading", std::f64::consts::FRAC_PI_2),
+            fmi2OK
+        );
+        f.init();
+    };
+    let (a, b) = (Fmu::new("a"), Fmu::new("b"));
+    beam(&a);
+    beam(&b);
+    let mut t = 0.0;
+    let roll_rms = |t: &mut f64, until: f64, a: &Fmu, b: &Fmu| {
+        let (mut sa, mut sb, mut n) = (0.0, 0.0, 0.0);
+        while *t < until - 1e-9 {
+            assert_eq!(a.step(*t, 0.1), fmi2OK);
+            assert_eq!(b.step(*t, 0.1), fmi2OK);
+            *t += 0.1;
+            sa += a.get_real("ship.roll").powi(2);
+            sb += b.get_real("ship.roll").powi(2);
+            n += 1.0;
+        }
+        ((sa / n).sqrt(), (sb / n).sqrt())
+    };
+    let (ra, rb) = roll_rms(&mut t, 30.0, &a, &b);
+    assert_eq!(ra.to_bits(), rb.to_bits());
+    assert_eq!(b.set_real("hull.rollDampingRatio", 0.2), fmi2OK);
+    assert_eq!(b.get_real("hull.rollDampingRatio"), 0.2);
+    let (ra, rb) = roll_rms(&mut t, 90.0, &a, &b);
+    println!("roll rms 30-90 s: zeta 0.04 {ra:.5} rad, tuned to 0.2 at 30 s {rb:.5} rad");
+    assert!(rb < 0.7 * ra, "{rb} vs {ra}");
+    assert_eq!(b.set_real("hull.rollDampingRatio", f64::NAN), fmi2Error);
+    assert_eq!(b.set_real("hull.rollDampingRatio", 1.5), fmi2Error);
+}

@@ -35,6 +35,8 @@ pub struct ShipDefinition {
     pub viscous_damping: Matrix6<f64>,
     /// Viscous roll damping ratio that produced `viscous_damping`.
     pub roll_damping_ratio: f64,
+    /// Critical roll damping 2 sqrt(C44 (I44 + A44(w_n))) (N m s/rad): B44_visc = zeta times it.
+    pub roll_critical_damping: f64,
 }
 
 impl ShipDefinition {
@@ -71,15 +73,23 @@ impl ShipDefinition {
             mass_matrix,
             viscous_damping: Matrix6::zeros(),
             roll_damping_ratio,
+            roll_critical_damping: 0.0,
         };
-        if roll_damping_ratio > 0.0 {
+        let c44 = def.database.hydrostatics[(ROLL, ROLL)];
+        if c44 > 0.0 {
             let roll = 2; // index of roll among the four ship dofs
             let wn = crate::frequency_domain::natural_frequency(&def, roll)?;
             let (a, _) = crate::frequency_domain::radiation_4dof(&def, wn);
-            let c44 = def.database.hydrostatics[(ROLL, ROLL)];
             let i44 = def.mass_matrix[(ROLL, ROLL)] + a[(roll, roll)];
-            def.viscous_damping[(ROLL, ROLL)] = 2.0 * roll_damping_ratio * (c44 * i44).sqrt();
+            def.roll_critical_damping = 2.0 * (c44 * i44).sqrt();
+        } else if roll_damping_ratio > 0.0 {
+            return Err(crate::error::invalid(
+                "hull.rollDampingRatio",
+                roll_damping_ratio,
+                "a damping ratio needs roll restoring (C44 > 0)",
+            ));
         }
+        def.viscous_damping[(ROLL, ROLL)] = roll_damping_ratio * def.roll_critical_damping;
         Ok(def)
     }
 }
@@ -99,7 +109,9 @@ pub fn radiation_fit_options() -> crate::radiation::RadiationFitOptions {
 /// Heave and pitch positions among the four ship dofs (state order of `SHIP_DOFS`).
 pub(crate) const HEAVE4: usize = 1;
 pub(crate) const PITCH4: usize = 3;
-const _: () = assert!(SHIP_DOFS[HEAVE4] == HEAVE && SHIP_DOFS[PITCH4] == PITCH);
+pub(crate) const ROLL4: usize = 2;
+const _: () =
+    assert!(SHIP_DOFS[HEAVE4] == HEAVE && SHIP_DOFS[PITCH4] == PITCH && SHIP_DOFS[ROLL4] == ROLL);
 
 // ---------------------------------------------------------------------------------------------
 // Time domain
@@ -176,6 +188,8 @@ struct LinearTerms {
 #[derive(Debug, Clone)]
 pub struct Ship {
     linear: LinearTerms,
+    /// Critical roll damping of the definition, for `set_roll_damping_ratio`.
+    roll_critical_damping: f64,
     channels: Vec<MemoryChannel>,
     excitation: Vec<ExcitationComponent>,
     waves: WaveField,
@@ -316,6 +330,7 @@ impl Ship {
             }
         };
         Ok(Self {
+            roll_critical_damping: def.roll_critical_damping,
             linear: LinearTerms {
                 inverse_mass,
                 damping,
@@ -726,6 +741,21 @@ impl Ship {
     /// `external_force` it is everything that changes while a state-space ship runs.
     pub fn state(&self) -> &[f64] {
         &self.state
+    }
+
+    /// Changes the viscous roll damping ratio from now on (B44_visc = zeta times the critical
+    /// roll damping of the definition).
+    pub fn set_roll_damping_ratio(&mut self, zeta: f64) -> Result<()> {
+        crate::error::in_range("hull.rollDampingRatio", zeta, 0.0, 1.0)?;
+        if zeta > 0.0 && !(self.roll_critical_damping > 0.0) {
+            return Err(crate::error::invalid(
+                "hull.rollDampingRatio",
+                zeta,
+                "a damping ratio needs roll restoring (C44 > 0)",
+            ));
+        }
+        self.linear.damping[(ROLL4, ROLL4)] = zeta * self.roll_critical_damping;
+        Ok(())
     }
 
     /// External force and moments (N, N m) last set with `set_external_force`.

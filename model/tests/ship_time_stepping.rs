@@ -61,3 +61,39 @@ fn same_seed_gives_a_bit_identical_simulation() {
     );
     assert_ne!(a, c);
 }
+
+#[test]
+fn tuning_the_roll_damping_ratio_equals_building_with_it() {
+    let base = default_ship(SEED_SPEED_M_S);
+    let model = fitted(&base);
+    let mut heavier = base.clone();
+    heavier.roll_damping_ratio = 0.08;
+    heavier.viscous_damping[(foilhull_model::dof::ROLL, foilhull_model::dof::ROLL)] =
+        0.08 * base.roll_critical_damping;
+    let sea = SeaState::Regular {
+        amplitude_m: 1.0,
+        period_s: 8.0,
+        heading_rad: 90f64.to_radians(),
+    };
+    let make = |def: &ShipDefinition| {
+        let waves = WaveField::new(&sea, &def.water, def.speed_m_s, 10.0).unwrap();
+        Ship::new(def, &model, waves, TimeDomainOptions::default()).unwrap()
+    };
+    let (mut tuned, mut built, mut light) = (make(&base), make(&heavier), make(&base));
+    tuned.set_roll_damping_ratio(0.08).unwrap();
+    for _ in 0..1200 {
+        for s in [&mut tuned, &mut built, &mut light] {
+            s.advance(0.05).unwrap();
+        }
+    }
+    let (r_t, r_b, r_l) = (
+        tuned.displacement()[2],
+        built.displacement()[2],
+        light.displacement()[2],
+    );
+    println!("roll at 60 s: tuned {r_t:.6e}, built {r_b:.6e}, zeta 0.04 {r_l:.6e}");
+    assert!((r_t - r_b).abs() <= 1e-12 * r_b.abs().max(1e-6));
+    assert!((r_t - r_l).abs() > 1e-6);
+    assert!(tuned.set_roll_damping_ratio(f64::NAN).is_err());
+    assert!(tuned.set_roll_damping_ratio(1.5).is_err());
+}

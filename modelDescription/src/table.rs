@@ -133,6 +133,12 @@ const fn param(
     }
 }
 
+/// A parameter that may change during the simulation (it does not change the hydrodynamics).
+const fn tunable(mut v: Variable) -> Variable {
+    v.variability = Variability::Tunable;
+    v
+}
+
 const fn real_out(
     name: &'static str,
     vr: u32,
@@ -217,7 +223,7 @@ static VARIABLES: &[Variable] = &[
     param("ship.speed", 1, Key::ShipSpeed, Start::Real(DEFAULT_SPEED_M_S), Some("m/s"), KN, Some(0.0), Some(20.0), "Mean forward speed U of the ship"),
     param("hull.preset", 2, Key::HullPreset, Start::String("seed2013"), None, None, None, None, "Hull: seed2013 = the core seed's 50 m ship (Belibassakis & Politis 2013), fitted Lewis sections"),
     param("hull.database", 3, Key::HullDatabase, Start::String(""), None, None, None, None, "WAMIT database prefix (.1/.3/.hst, e.g. from Capytaine), relative to resources/ or absolute; empty = built-in strip theory"),
-    param("hull.rollDampingRatio", 4, Key::HullRollDampingRatio, Start::Real(0.04), Some("1"), None, Some(0.0), Some(1.0), "Viscous roll damping ratio added to the radiation damping"),
+    tunable(param("hull.rollDampingRatio", 4, Key::HullRollDampingRatio, Start::Real(0.04), Some("1"), None, Some(0.0), Some(1.0), "Viscous roll damping ratio added to the radiation damping (tunable: takes effect at the next step)")),
     param("wave.kind", 10, Key::WaveKind, Start::Integer(2), None, None, Some(0.0), Some(3.0), "Sea: 0 calm, 1 regular, 2 irregular long-crested, 3 irregular short-crested"),
     param("wave.amplitude", 11, Key::WaveAmplitude, Start::Real(1.0), Some("m"), None, Some(0.0), Some(20.0), "Regular wave amplitude"),
     param("wave.period", 12, Key::WavePeriod, Start::Real(8.0), Some("s"), None, Some(1.0), Some(40.0), "Regular wave period (absolute)"),
