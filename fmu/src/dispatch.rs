@@ -149,6 +149,10 @@ pub fn get_value(
                     .acceleration
                     .get_or_insert_with(|| ship.acceleration())[i],
                 Key::WaveElevation => ship.wave_elevation(0.0, 0.0),
+                Key::ProbeElevation(i) => {
+                    let (x, y) = inst.core.values.probe_position(i);
+                    ship.wave_elevation(x, y)
+                }
                 Key::HullVolume => c.volume_m3,
                 Key::HullMass => c.mass_kg,
                 Key::HullGM => c.gm_m,

@@ -103,6 +103,15 @@ impl ParameterStore {
         })
     }
 
+    /// Position (x, y) in the ship frame of wave probe `i` (0-based).
+    pub fn probe_position(&self, i: usize) -> (f64, f64) {
+        let real = |key| match self.get_by_key(key) {
+            Some(Value::Real(v)) => *v,
+            _ => 0.0,
+        };
+        (real(Key::ProbeX(i)), real(Key::ProbeY(i)))
+    }
+
     /// The tunable viscous roll damping ratio.
     pub fn roll_damping_ratio(&self) -> f64 {
         match self.get_by_key(Key::HullRollDampingRatio) {

@@ -890,3 +890,39 @@ fn tunable_roll_damping_takes_effect_at_the_next_step() {
     assert_eq!(b.set_real("hull.rollDampingRatio", f64::NAN), fmi2Error);
     assert_eq!(b.set_real("hull.rollDampingRatio", 1.5), fmi2Error);
 }
+
+#[test]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "needs --release: the ship build takes ~27 s in debug"
+)]
+fn wave_probes_read_the_incident_sea_where_they_are() {
+    // A regular head wave, after the ramp: eta(x, t) = A cos(w_e t - k x cos(beta)), with
+    // w_e = w - k U cos(beta) in the ship frame moving at U (deep water, k = w^2/g).
+    let f = Fmu::new("p");
+    let (a, period) = (1.5, 8.0);
+    assert_eq!(f.set_integer("wave.kind", 1), fmi2OK);
+    assert_eq!(f.set_real("wave.amplitude", a), fmi2OK);
+    assert_eq!(f.set_real("wave.period", period), fmi2OK);
+    assert_eq!(f.set_real("wave.rampTime", 0.0), fmi2OK);
+    f.init();
+    let w = 2.0 * std::f64::consts::PI / period;
+    let k = w * w / 9.81;
+    let u = f.get_real("ship.speed");
+    let we = w + k * u; // head seas: cos(beta) = -1
+    let mut t = 0.0;
+    for _ in 0..37 {
+        assert_eq!(f.step(t, 0.27), fmi2OK);
+        t += 0.27;
+        let x = f.get_real("wave.probe[1].x");
+        let expected = a * (we * t + k * x).cos();
+        let got = f.get_real("wave.probe[1].elevation");
+        assert!((got - expected).abs() < 1e-9, "t {t}: {got} vs {expected}");
+    }
+    // Tunable: moved to midship, probe 1 reads what wave.elevation reads.
+    assert_eq!(f.set_real("wave.probe[1].x", 0.0), fmi2OK);
+    assert_eq!(
+        f.get_real("wave.probe[1].elevation").to_bits(),
+        f.get_real("wave.elevation").to_bits()
+    );
+}

@@ -64,6 +64,9 @@ pub enum Key {
     WaterDepth,
     WaterDensity,
     SolverStep,
+    /// Position (m, ship frame) of wave probe i (0-based) where `ProbeElevation(i)` is read.
+    ProbeX(usize),
+    ProbeY(usize),
     // Inputs: external force and moments on sway, heave, roll, pitch
     ExternalForce(usize),
     // Outputs of the four ship dofs (0 sway, 1 heave, 2 roll, 3 pitch)
@@ -71,6 +74,7 @@ pub enum Key {
     Velocity(usize),
     Acceleration(usize),
     WaveElevation,
+    ProbeElevation(usize),
     // Calculated parameters
     HullVolume,
     HullMass,
@@ -236,6 +240,12 @@ static VARIABLES: &[Variable] = &[
     param("wave.seed", 19, Key::WaveSeed, Start::Integer(1), None, None, Some(0.0), None, "Seed of the random phases: same seed, same sea"),
     param("wave.spreading", 20, Key::WaveSpreading, Start::Real(2.0), Some("1"), None, Some(0.0), Some(1000.0), "Exponent s of the cos-2s directional spreading (short-crested sea)"),
     param("wave.rampTime", 21, Key::WaveRampTime, Start::Real(20.0), Some("s"), None, Some(0.0), None, "Start-up ramp of the wave excitation"),
+    tunable(param("wave.probe[1].x", 22, Key::ProbeX(0), Start::Real(25.0), Some("m"), None, Some(-1000.0), Some(1000.0), "Wave probe 1, x in the ship frame (default: the bow)")),
+    tunable(param("wave.probe[1].y", 23, Key::ProbeY(0), Start::Real(0.0), Some("m"), None, Some(-1000.0), Some(1000.0), "Wave probe 1, y in the ship frame (to port)")),
+    tunable(param("wave.probe[2].x", 24, Key::ProbeX(1), Start::Real(15.0), Some("m"), None, Some(-1000.0), Some(1000.0), "Wave probe 2, x in the ship frame (default: the seed's wing station)")),
+    tunable(param("wave.probe[2].y", 25, Key::ProbeY(1), Start::Real(0.0), Some("m"), None, Some(-1000.0), Some(1000.0), "Wave probe 2, y in the ship frame (to port)")),
+    tunable(param("wave.probe[3].x", 26, Key::ProbeX(2), Start::Real(-25.0), Some("m"), None, Some(-1000.0), Some(1000.0), "Wave probe 3, x in the ship frame (default: the stern)")),
+    tunable(param("wave.probe[3].y", 27, Key::ProbeY(2), Start::Real(0.0), Some("m"), None, Some(-1000.0), Some(1000.0), "Wave probe 3, y in the ship frame (to port)")),
     param("water.depth", 30, Key::WaterDepth, Start::Real(0.0), Some("m"), None, Some(0.0), None, "Water depth; 0 = deep water"),
     param("water.density", 31, Key::WaterDensity, Start::Real(1025.0), Some("kg/m3"), None, Some(900.0), Some(1100.0), "Water density"),
     param("solver.step", 40, Key::SolverStep, Start::Real(0.01), Some("s"), None, Some(1e-4), Some(0.1), "Largest internal RK4 step; each communication step is split into equal sub-steps"),
@@ -258,6 +268,9 @@ static VARIABLES: &[Variable] = &[
     real_out("ship.rollAcceleration", 222, Key::Acceleration(2), "rad/s2", None, "Roll acceleration"),
     real_out("ship.pitchAcceleration", 223, Key::Acceleration(3), "rad/s2", None, "Pitch acceleration"),
     real_out("wave.elevation", 230, Key::WaveElevation, "m", None, "Wave elevation at midship (ship-frame origin)"),
+    real_out("wave.probe[1].elevation", 231, Key::ProbeElevation(0), "m", None, "Wave elevation at probe 1 (undisturbed incident sea, moving with the ship)"),
+    real_out("wave.probe[2].elevation", 232, Key::ProbeElevation(1), "m", None, "Wave elevation at probe 2 (undisturbed incident sea, moving with the ship)"),
+    real_out("wave.probe[3].elevation", 233, Key::ProbeElevation(2), "m", None, "Wave elevation at probe 3 (undisturbed incident sea, moving with the ship)"),
     // --- calculated parameters (300..399)
     calculated("hull.volume", 300, Key::HullVolume, "m3", "Displaced volume from the hull geometry"),
     calculated("hull.mass", 301, Key::HullMass, "kg", "Ship mass"),

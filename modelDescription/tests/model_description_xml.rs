@@ -481,8 +481,8 @@ fn model_structure_lists_exactly_the_outputs_and_initial_unknowns() {
         indices(&root, "Derivatives").is_empty(),
         "CS only: no derivatives"
     );
-    assert_eq!(expected_outputs.len(), 13);
-    assert_eq!(expected_initial.len(), 13 + 7);
+    assert_eq!(expected_outputs.len(), 16);
+    assert_eq!(expected_initial.len(), 16 + 7);
     // Output dependencies may only name inputs (no states in CS), in increasing order.
     for (index, deps) in outputs {
         let deps = deps.expect("explicit dependencies on every output");
