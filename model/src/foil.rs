@@ -1,0 +1,1005 @@
+//! Unsteady hydrofoil forces in the time domain, foil alone (strip theory along the span).
+//!
+//! A foil is a trapezoidal wing (span, root and tip chord, leading-edge sweep, pivot at a chord
+//! fraction) cut into spanwise strips. Each strip is a 2D section (NACA 0012 by default) with:
+//! - relative inflow from the foil motion and the wave orbital velocity, nonlinear angles;
+//! - circulatory lift from the 3/4-chord downwash lagged by two Wagner states with the
+//!   R.T. Jones constants (harmonic motion reproduces the Jones fit of Theodorsen's C(k)),
+//!   acting at c/4 normal to the effective inflow (so the leading-edge suction is included);
+//! - non-circulatory (added mass) force and moment of Theodorsen, a = 2 xi_p - 1
+//!   (reference/foil-notes.md section 2);
+//! - 3D factor AR/(AR + 2) chi (core seed eq. 14), free-surface factor from the submergence
+//!   (image vortex, high-Froude limit, notes section 5), no force on an emerged strip;
+//! - a smooth static polar with stall and flat-plate post-stall, optionally lagged by a one-state
+//!   Oye dynamic-stall model, and profile, skin-friction and induced drag.
+//!
+//! Frame of a foil (the "section frame"): x forward (ship x), n the foil normal: up (ship +z)
+//! for a horizontal foil, port (ship +y) for a vertical foil. The chord angle `theta` is
+//! measured from +x towards +n (nose up for a horizontal foil, nose to port for a vertical one)
+//! and is absolute (relative to the earth-fixed forward direction): for a horizontal foil
+//! theta = theta_rel - ship pitch (ship pitch is bow-down positive, DESIGN.md). The strip's
+//! normal displacement h is that of the point where the pitch axis crosses the strip.
+//! Forces are those of the water on the foil: `thrust` along +x (positive forward),
+//! `normal_force` along +n, `pivot_moment` about the pitch axis, positive in the sense of
+//! positive theta. Power `power_input` = -F_n hd - M theta_d is the power the foil's motion
+//! delivers to the water (notes section 7).
+//!
+//! Integration: the lag states are continuous states. `Foil::evaluate` returns their time
+//! derivatives (for an RK4 of the ship), `Foil::advance_states` updates them exactly over a
+//! step for a piecewise-linear downwash (notes section 1; unconditionally stable).
+//!
+//! Also here: Bessel J0, J1, Y0, Y1 (series and Hankel asymptotics), the exact Theodorsen
+//! and Sears functions, the Jones approximation of C(k), the Wagner and Kuessner functions.
+
+use crate::error::{finite, in_range, invalid, positive, ModelError, Result};
+use num_complex::Complex64;
+use std::f64::consts::PI;
+
+/// R.T. Jones constants of the Wagner function phi(s) = 1 - A1 e^{-b1 s} - A2 e^{-b2 s}.
+pub const WAGNER_A: [f64; 2] = [0.165, 0.335];
+pub const WAGNER_B: [f64; 2] = [0.0455, 0.3];
+/// Kuessner function psi(s) = 1 - 0.5 e^{-0.13 s} - 0.5 e^{-s} (notes section 1).
+pub const KUESSNER_A: [f64; 2] = [0.5, 0.5];
+pub const KUESSNER_B: [f64; 2] = [0.13, 1.0];
+/// Kinematic viscosity of sea water at 15 deg C (ITTC), m^2/s.
+pub const SEA_WATER_KINEMATIC_VISCOSITY: f64 = 1.1883e-6;
+
+// ---------------------------------------------------------------------------------------------
+// Special functions
+// ---------------------------------------------------------------------------------------------
+
+const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
+/// Above this argument the Hankel asymptotic expansion is used, below the power series.
+const BESSEL_ASYMPTOTIC_FROM: f64 = 25.0;
+
+/// Hankel asymptotic expansion (A&S 9.2.5-9.2.10): returns (J_nu, Y_nu) for nu = 0 or 1.
+fn bessel_asymptotic(nu: f64, x: f64) -> (f64, f64) {
+    let mu = 4.0 * nu * nu;
+    let mut p = 0.0;
+    let mut q = 0.0;
+    let mut term = 1.0;
+    for k in 0..16 {
+        if k > 0 {
+            let kk = k as f64;
+            term *= (mu - (2.0 * kk - 1.0).powi(2)) / (kk * 8.0 * x);
+        }
+        match k % 4 {
+            0 => p += term,
+            1 => q += term,
+            2 => p -= term,
+            _ => q -= term,
+        }
+    }
+    let chi = x - (0.5 * nu + 0.25) * PI;
+    let amp = (2.0 / (PI * x)).sqrt();
+    (
+        amp * (p * chi.cos() - q * chi.sin()),
+        amp * (p * chi.sin() + q * chi.cos()),
+    )
+}
+
+/// Bessel functions of the first and second kind, orders 0 and 1: (J0, J1, Y0, Y1), x > 0.
+/// Power series (A&S 9.1.10, 9.1.11 with the digamma sums) for x <= 25, Hankel asymptotics above.
+pub fn bessel_j0_j1_y0_y1(x: f64) -> Result<(f64, f64, f64, f64)> {
+    positive("bessel.x", x)?;
+    if x > BESSEL_ASYMPTOTIC_FROM {
+        let (j0, y0) = bessel_asymptotic(0.0, x);
+        let (j1, y1) = bessel_asymptotic(1.0, x);
+        return Ok((j0, j1, y0, y1));
+    }
+    let q = 0.25 * x * x;
+    let half = 0.5 * x;
+    let (mut j0, mut j1, mut s0, mut s1) = (0.0, 0.0, 0.0, 0.0);
+    // t0 = (-q)^m / (m!)^2, t1 = (-q)^m / (m! (m+1)!), harmonic numbers H_m.
+    let (mut t0, mut t1, mut h_m) = (1.0, 1.0, 0.0);
+    for m in 0..200 {
+        let mf = m as f64;
+        if m > 0 {
+            t0 *= -q / (mf * mf);
+            t1 *= -q / (mf * (mf + 1.0));
+            h_m += 1.0 / mf;
+        }
+        j0 += t0;
+        j1 += t1;
+        // Y0 sum: sum (-1)^{m+1} H_m q^m/(m!)^2 = -sum H_m t0.
+        s0 += h_m * t0;
+        // Y1 sum: psi(m+1) + psi(m+2) = 2 H_m + 1/(m+1) - 2 gamma (the gamma part joins the log).
+        s1 += (2.0 * h_m + 1.0 / (mf + 1.0)) * t1;
+        if m > 5 && t0.abs() < 1e-18 && t1.abs() < 1e-18 {
+            break;
+        }
+    }
+    let j1 = half * j1;
+    let log_term = (half).ln() + EULER_GAMMA;
+    let y0 = 2.0 / PI * (log_term * j0 - s0);
+    let y1 = 2.0 / PI * log_term * j1 - 2.0 / (PI * x) - half * s1 / PI;
+    Ok((j0, j1, y0, y1))
+}
+
+/// Hankel functions of the second kind H0^(2)(k), H1^(2)(k).
+fn hankel2_01(k: f64) -> Result<(Complex64, Complex64)> {
+    let (j0, j1, y0, y1) = bessel_j0_j1_y0_y1(k)?;
+    Ok((Complex64::new(j0, -y0), Complex64::new(j1, -y1)))
+}
+
+/// Exact Theodorsen function C(k) = H1/(H1 + i H0) (second kind), reduced frequency k = w b/U.
+pub fn theodorsen_exact(k: f64) -> Result<Complex64> {
+    let (h0, h1) = hankel2_01(positive("foil.reducedFrequency", k)?)?;
+    Ok(h1 / (h1 + Complex64::i() * h0))
+}
+
+/// Exact Sears function S(k) = [J0(k) - i J1(k)] C(k) + i J1(k).
+pub fn sears_exact(k: f64) -> Result<Complex64> {
+    let (j0, j1, _, _) = bessel_j0_j1_y0_y1(positive("foil.reducedFrequency", k)?)?;
+    let c = theodorsen_exact(k)?;
+    Ok(Complex64::new(j0, -j1) * c + Complex64::new(0.0, j1))
+}
+
+/// Frequency response of the Jones fit: C(k) ~ 1 - sum A_i ik/(ik + b_i).
+pub fn theodorsen_jones(k: f64) -> Complex64 {
+    let ik = Complex64::new(0.0, k);
+    let mut c = Complex64::new(1.0, 0.0);
+    for (a, b) in WAGNER_A.iter().zip(WAGNER_B.iter()) {
+        c -= *a * ik / (ik + *b);
+    }
+    c
+}
+
+/// Wagner function (Jones) phi(s), s = reduced time 2 U t / c.
+pub fn wagner_jones(s: f64) -> f64 {
+    1.0 - WAGNER_A[0] * (-WAGNER_B[0] * s).exp() - WAGNER_A[1] * (-WAGNER_B[1] * s).exp()
+}
+
+/// Kuessner function psi(s) = 1 - 0.5 e^{-0.13 s} - 0.5 e^{-s}.
+pub fn kuessner(s: f64) -> f64 {
+    1.0 - KUESSNER_A[0] * (-KUESSNER_B[0] * s).exp() - KUESSNER_A[1] * (-KUESSNER_B[1] * s).exp()
+}
+
+// ---------------------------------------------------------------------------------------------
+// Geometry
+// ---------------------------------------------------------------------------------------------
+
+/// Orientation of the foil's span.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Arrangement {
+    /// Span along ship y, symmetric about the root chord (heave/pitch driven).
+    Horizontal,
+    /// Span downwards from the root chord at the upper end (sway/roll driven).
+    Vertical,
+}
+
+/// Planform parameters of a trapezoidal foil (lengths in m, angles in rad).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Planform {
+    pub arrangement: Arrangement,
+    /// Full span (tip to tip for a horizontal foil, root to tip for a vertical one).
+    pub span_m: f64,
+    pub chord_root_m: f64,
+    pub chord_tip_m: f64,
+    /// Leading-edge sweep angle, positive swept back (core seed: 9.4 deg horizontal wing).
+    pub sweep_rad: f64,
+    /// Chord fraction of the pitch axis from the leading edge of the root chord, in [0, 1].
+    pub pivot_fraction: f64,
+    /// Section thickness ratio t/c (NACA 0012: 0.12).
+    pub thickness_ratio: f64,
+    /// Number of spanwise strips.
+    pub strips: usize,
+}
+
+impl Planform {
+    /// The core seed's horizontal wing: span 6 m, chords 1 and 0.5 m, sweep 9.4 deg, pivot c/4.
+    pub fn seed_horizontal() -> Self {
+        Planform {
+            arrangement: Arrangement::Horizontal,
+            span_m: 6.0,
+            chord_root_m: 1.0,
+            chord_tip_m: 0.5,
+            sweep_rad: 9.4_f64.to_radians(),
+            pivot_fraction: 0.25,
+            thickness_ratio: 0.12,
+            strips: 12,
+        }
+    }
+}
+
+/// One spanwise strip. Positions are relative to the root pivot, x forward.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Strip {
+    /// Spanwise coordinate of the strip centre: ship-frame y (signed) for a horizontal foil,
+    /// ship-frame z offset (negative, downwards) for a vertical foil.
+    pub span_coordinate_m: f64,
+    /// Spanwise width of the strip.
+    pub width_m: f64,
+    pub chord_m: f64,
+    /// x of the leading edge relative to the pitch axis (positive: ahead of it).
+    pub leading_edge_x_m: f64,
+    /// x of the quarter-chord point relative to the pitch axis.
+    pub quarter_chord_x_m: f64,
+    /// Local chord fraction of the pitch axis from the leading edge (may leave [0, 1] if swept).
+    pub pivot_fraction: f64,
+    /// Theodorsen a = 2 xi_p - 1 (pitch axis from mid-chord in semichords, positive aft).
+    pub theodorsen_a: f64,
+}
+
+impl Strip {
+    pub fn semichord_m(&self) -> f64 {
+        0.5 * self.chord_m
+    }
+}
+
+/// A validated foil geometry with its strips.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FoilGeometry {
+    pub planform: Planform,
+    pub area_m2: f64,
+    /// Aspect ratio span^2 / area (the seed's AR = 8 for both of its wings).
+    pub aspect_ratio: f64,
+    pub strips: Vec<Strip>,
+}
+
+impl FoilGeometry {
+    /// Validates the planform (errors name "foil.span", "foil.chordRoot", "foil.chordTip",
+    /// "foil.sweep", "foil.pivot", "foil.thickness", "foil.strips") and cuts it into strips
+    /// of equal width.
+    pub fn new(p: Planform) -> Result<Self> {
+        positive("foil.span", p.span_m)?;
+        positive("foil.chordRoot", p.chord_root_m)?;
+        positive("foil.chordTip", p.chord_tip_m)?;
+        in_range(
+            "foil.sweep",
+            p.sweep_rad,
+            -60f64.to_radians(),
+            60f64.to_radians(),
+        )?;
+        in_range("foil.pivot", p.pivot_fraction, 0.0, 1.0)?;
+        in_range("foil.thickness", p.thickness_ratio, 0.0, 0.4)?;
+        if p.strips == 0 || p.strips > 1000 {
+            return Err(invalid(
+                "foil.strips",
+                p.strips as f64,
+                "must be in [1, 1000]",
+            ));
+        }
+        // Distance from the root along the span of the strip centres.
+        let (semi_span, n) = match p.arrangement {
+            Arrangement::Horizontal => (0.5 * p.span_m, p.strips),
+            Arrangement::Vertical => (p.span_m, p.strips),
+        };
+        let width = p.span_m / n as f64;
+        let le_root = p.pivot_fraction * p.chord_root_m;
+        let strips = (0..n)
+            .map(|i| {
+                let coord = match p.arrangement {
+                    Arrangement::Horizontal => -semi_span + (i as f64 + 0.5) * width,
+                    Arrangement::Vertical => -(i as f64 + 0.5) * width,
+                };
+                let dist = coord.abs();
+                let chord = p.chord_root_m + (p.chord_tip_m - p.chord_root_m) * dist / semi_span;
+                let le_x = le_root - dist * p.sweep_rad.tan();
+                let xi = le_x / chord;
+                Strip {
+                    span_coordinate_m: coord,
+                    width_m: width,
+                    chord_m: chord,
+                    leading_edge_x_m: le_x,
+                    quarter_chord_x_m: le_x - 0.25 * chord,
+                    pivot_fraction: xi,
+                    theodorsen_a: 2.0 * xi - 1.0,
+                }
+            })
+            .collect();
+        let area = p.span_m * 0.5 * (p.chord_root_m + p.chord_tip_m);
+        Ok(FoilGeometry {
+            planform: p,
+            area_m2: area,
+            aspect_ratio: p.span_m * p.span_m / area,
+            strips,
+        })
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Section polar
+// ---------------------------------------------------------------------------------------------
+
+/// Smooth static polar of a symmetric section, written in Kirchhoff/Oye form:
+/// C_L = f C_La alpha + (1 - f) sin(2 alpha), with the attached fraction
+/// f(alpha) = 1 - 1/(1 + exp(-(|alpha| - alpha_s)/w)) (a logistic step at the stall angle).
+/// Below stall it is the thin-aerofoil line (slope C_La), above it the flat plate
+/// (C_N = 2 sin alpha), blended smoothly; with alpha_s = 15 deg and w = 1.5 deg the maximum
+/// C_L ~ 1.2 near 13 deg, as NACA 0012 at Re ~ 1e6-1e7 (notes section 6).
+/// Drag: C_D = C_D0(Re) + (1 - f) 2 sin^2 alpha, C_D0 = 2 C_f (1 + 2 t/c + 60 (t/c)^4) with the
+/// ITTC-57 line C_f = 0.075/(log10 Re - 2)^2 (fully turbulent, Hoerner form factor).
+/// Centre of pressure: c/4 attached, moving to c/2 as the flow separates: x_cp = c/4 + (1-f) c/4.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StaticPolar {
+    pub lift_slope_per_rad: f64,
+    pub stall_angle_rad: f64,
+    pub stall_width_rad: f64,
+    pub thickness_ratio: f64,
+}
+
+impl StaticPolar {
+    pub fn naca0012() -> Self {
+        StaticPolar {
+            lift_slope_per_rad: 2.0 * PI,
+            stall_angle_rad: 15f64.to_radians(),
+            stall_width_rad: 1.5f64.to_radians(),
+            thickness_ratio: 0.12,
+        }
+    }
+
+    /// Attached-flow fraction f_st(alpha) in [0, 1] (1 = fully attached).
+    pub fn attached_fraction(&self, alpha: f64) -> f64 {
+        let a = wrap_angle(alpha).abs();
+        1.0 - 1.0 / (1.0 + (-(a - self.stall_angle_rad) / self.stall_width_rad).exp())
+    }
+
+    /// Lift coefficient for an attached fraction f (static: f = f_st(alpha)).
+    pub fn lift_with_fraction(&self, alpha: f64, f: f64) -> f64 {
+        let a = wrap_angle(alpha);
+        // The attached line only matters near |alpha| < 90 deg (f ~ 0 beyond).
+        f * self.lift_slope_per_rad * a + (1.0 - f) * (2.0 * a).sin()
+    }
+
+    pub fn lift(&self, alpha: f64) -> f64 {
+        self.lift_with_fraction(alpha, self.attached_fraction(alpha))
+    }
+
+    /// Zero-lift (profile) drag coefficient at chord Reynolds number `re`.
+    pub fn profile_drag(&self, re: f64) -> f64 {
+        let re = re.max(1e4);
+        let cf = 0.075 / (re.log10() - 2.0).powi(2);
+        let t = self.thickness_ratio;
+        2.0 * cf * (1.0 + 2.0 * t + 60.0 * t.powi(4))
+    }
+
+    pub fn drag_with_fraction(&self, alpha: f64, f: f64, re: f64) -> f64 {
+        self.profile_drag(re) + (1.0 - f) * 2.0 * alpha.sin().powi(2)
+    }
+
+    /// Centre of pressure as a chord fraction from the leading edge.
+    pub fn centre_of_pressure(&self, f: f64) -> f64 {
+        0.25 + 0.25 * (1.0 - f)
+    }
+}
+
+/// Angle wrapped to (-pi, pi].
+fn wrap_angle(a: f64) -> f64 {
+    let mut w = a % (2.0 * PI);
+    if w > PI {
+        w -= 2.0 * PI;
+    } else if w <= -PI {
+        w += 2.0 * PI;
+    }
+    w
+}
+
+/// Image-vortex free-surface factor, high-Froude limit (notes section 5):
+/// C_L/C_Linf = (1 + 16 (h/c)^2)/(2 + 16 (h/c)^2), h the submergence.
+pub fn free_surface_factor(submergence_m: f64, chord_m: f64) -> f64 {
+    if !(submergence_m > 0.0) {
+        return 0.5;
+    }
+    if submergence_m.is_infinite() {
+        return 1.0;
+    }
+    let r = 16.0 * (submergence_m / chord_m).powi(2);
+    (1.0 + r) / (2.0 + r)
+}
+
+/// Wetted fraction of a strip: 0 when its pitch-axis point is at or above the free surface,
+/// 1 below a quarter chord, a smoothstep in between (a hard switch would be a discontinuity
+/// in the equations of motion).
+pub fn wetted_fraction(submergence_m: f64, chord_m: f64) -> f64 {
+    let x = (submergence_m / (0.25 * chord_m)).clamp(0.0, 1.0);
+    x * x * (3.0 - 2.0 * x)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Model options and the foil
+// ---------------------------------------------------------------------------------------------
+
+/// Dynamic stall model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum DynamicStall {
+    /// Static polar at the effective angle.
+    Off,
+    /// Oye: one state per strip, the attached fraction f lags f_st(alpha_E):
+    /// df/dt = (f_st - f)/(tau T_u), T_u = c/(2V); tau in reduced time (HGM/AeroDyn T_f0 = 3).
+    Oye { tau: f64 },
+}
+
+/// Response of the circulatory lift to the wave orbital velocity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GustPath {
+    /// The orbital velocity is uniform over the chord (waves much longer than the chord):
+    /// it enters the 3/4-chord downwash (Wagner states) and its rate the added-mass term
+    /// (notes section 1; the frequency-domain model makes the same choice).
+    Wagner,
+    /// Kuessner: the normal orbital velocity drives two extra lag states with
+    /// psi(s) = 1 - 0.5 e^{-0.13 s} - 0.5 e^{-s} (sharp-edged gust penetrating the chord);
+    /// the added-mass gust term is then left out (it is contained in psi).
+    Kuessner,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FoilOptions {
+    /// Apply the finite-span factor AR/(AR + 2) chi (core seed eq. 14) and induced drag;
+    /// false gives the 2D section (AR -> infinity).
+    pub three_d: bool,
+    /// Correction factor chi of the 3D factor, in (0, 2].
+    pub chi: f64,
+    /// Stall from the static polar; false keeps the attached line C_La alpha at all angles.
+    pub stall: bool,
+    pub dynamic_stall: DynamicStall,
+    /// Free-surface factor from the submergence (emergence is always applied).
+    pub free_surface: bool,
+    /// Profile drag (Reynolds-dependent) and separated-flow drag.
+    pub viscous_drag: bool,
+    pub gust_path: GustPath,
+    pub density_kg_m3: f64,
+    pub kinematic_viscosity_m2_s: f64,
+}
+
+impl Default for FoilOptions {
+    fn default() -> Self {
+        FoilOptions {
+            three_d: true,
+            chi: 1.0,
+            stall: true,
+            dynamic_stall: DynamicStall::Off,
+            free_surface: true,
+            viscous_drag: true,
+            gust_path: GustPath::Wagner,
+            density_kg_m3: 1025.0,
+            kinematic_viscosity_m2_s: SEA_WATER_KINEMATIC_VISCOSITY,
+        }
+    }
+}
+
+impl FoilOptions {
+    /// Linear-theory section: 2D, no stall, no drag, no free surface.
+    pub fn linear_2d(density_kg_m3: f64) -> Self {
+        FoilOptions {
+            three_d: false,
+            stall: false,
+            free_surface: false,
+            viscous_drag: false,
+            density_kg_m3,
+            ..FoilOptions::default()
+        }
+    }
+}
+
+/// Kinematics and wave at one strip (section frame: x forward, n the foil normal).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StripInput {
+    /// Displacement, velocity, acceleration along n of the strip's pitch-axis point.
+    pub normal_displacement_m: f64,
+    pub normal_velocity_m_s: f64,
+    pub normal_acceleration_m_s2: f64,
+    /// Wave orbital velocity along +x (ship forward) and along n, and its rate along n.
+    pub wave_velocity_x_m_s: f64,
+    pub wave_velocity_n_m_s: f64,
+    pub wave_acceleration_n_m_s2: f64,
+    /// Depth of the strip's pitch-axis point below the instantaneous free surface
+    /// (f64::INFINITY: deep water, no free-surface effect).
+    pub submergence_m: f64,
+}
+
+/// Inputs of one evaluation: forward speed, the absolute chord angle and the strips.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FoilInput {
+    pub speed_m_s: f64,
+    /// Absolute chord angle theta from +x towards +n, its rate and acceleration.
+    pub pitch_rad: f64,
+    pub pitch_rate_rad_s: f64,
+    pub pitch_acceleration_rad_s2: f64,
+    pub strips: Vec<StripInput>,
+}
+
+/// Rigid-body motion of the foil's root pivot, from which `FoilInput::rigid` builds the strips.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PivotMotion {
+    pub speed_m_s: f64,
+    /// Displacement, velocity, acceleration of the root pivot along n.
+    pub normal_displacement_m: f64,
+    pub normal_velocity_m_s: f64,
+    pub normal_acceleration_m_s2: f64,
+    /// Ship roll angle (starboard down positive), rate, acceleration: it makes the normal
+    /// motion vary along the span (horizontal: dz = y phi; vertical: dy = -dz phi).
+    pub roll_rad: f64,
+    pub roll_rate_rad_s: f64,
+    pub roll_acceleration_rad_s2: f64,
+    /// Absolute chord angle (theta = theta_rel - ship pitch for a horizontal foil), rates.
+    pub pitch_rad: f64,
+    pub pitch_rate_rad_s: f64,
+    pub pitch_acceleration_rad_s2: f64,
+}
+
+/// Wave at one strip: orbital velocity along x and n, rate along n, submergence.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StripWave {
+    pub velocity_x_m_s: f64,
+    pub velocity_n_m_s: f64,
+    pub acceleration_n_m_s2: f64,
+    pub submergence_m: f64,
+}
+
+impl StripWave {
+    pub fn calm_deep() -> Self {
+        StripWave {
+            velocity_x_m_s: 0.0,
+            velocity_n_m_s: 0.0,
+            acceleration_n_m_s2: 0.0,
+            submergence_m: f64::INFINITY,
+        }
+    }
+}
+
+impl FoilInput {
+    /// Strips of a rigid foil: the normal motion of each strip is the pivot's plus the part
+    /// of the roll motion that varies along the span (small roll angle).
+    pub fn rigid(
+        geometry: &FoilGeometry,
+        motion: &PivotMotion,
+        waves: &[StripWave],
+    ) -> Result<Self> {
+        if waves.len() != geometry.strips.len() {
+            return Err(ModelError::InvalidInput {
+                name: "foil.waves".into(),
+                reason: format!(
+                    "{} strip waves for {} strips",
+                    waves.len(),
+                    geometry.strips.len()
+                ),
+            });
+        }
+        let lever = |s: &Strip| match geometry.planform.arrangement {
+            Arrangement::Horizontal => s.span_coordinate_m,
+            Arrangement::Vertical => -s.span_coordinate_m,
+        };
+        let strips = geometry
+            .strips
+            .iter()
+            .zip(waves)
+            .map(|(s, w)| StripInput {
+                normal_displacement_m: motion.normal_displacement_m + lever(s) * motion.roll_rad,
+                normal_velocity_m_s: motion.normal_velocity_m_s + lever(s) * motion.roll_rate_rad_s,
+                normal_acceleration_m_s2: motion.normal_acceleration_m_s2
+                    + lever(s) * motion.roll_acceleration_rad_s2,
+                wave_velocity_x_m_s: w.velocity_x_m_s,
+                wave_velocity_n_m_s: w.velocity_n_m_s,
+                wave_acceleration_n_m_s2: w.acceleration_n_m_s2,
+                submergence_m: w.submergence_m,
+            })
+            .collect();
+        Ok(FoilInput {
+            speed_m_s: motion.speed_m_s,
+            pitch_rad: motion.pitch_rad,
+            pitch_rate_rad_s: motion.pitch_rate_rad_s,
+            pitch_acceleration_rad_s2: motion.pitch_acceleration_rad_s2,
+            strips,
+        })
+    }
+
+    fn validate(&self, n_strips: usize) -> Result<()> {
+        finite("foil.speed", self.speed_m_s)?;
+        finite("foil.pitchAngle", self.pitch_rad)?;
+        finite("foil.pitchRate", self.pitch_rate_rad_s)?;
+        finite("foil.pitchAcceleration", self.pitch_acceleration_rad_s2)?;
+        if self.strips.len() != n_strips {
+            return Err(ModelError::InvalidInput {
+                name: "foil.strips".into(),
+                reason: format!("{} strip inputs for {} strips", self.strips.len(), n_strips),
+            });
+        }
+        for s in &self.strips {
+            finite("foil.verticalMotion", s.normal_displacement_m)?;
+            finite("foil.normalVelocity", s.normal_velocity_m_s)?;
+            finite("foil.normalAcceleration", s.normal_acceleration_m_s2)?;
+            finite("foil.waveVelocityX", s.wave_velocity_x_m_s)?;
+            finite("foil.waveVelocityN", s.wave_velocity_n_m_s)?;
+            finite("foil.waveAccelerationN", s.wave_acceleration_n_m_s2)?;
+            if s.submergence_m.is_nan() || s.submergence_m == f64::NEG_INFINITY {
+                return Err(invalid(
+                    "foil.submergence",
+                    s.submergence_m,
+                    "must be a number or +inf",
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Forces on one strip (per strip, not per unit span).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StripForces {
+    /// Effective angle of attack (lagged), rad.
+    pub angle_of_attack_rad: f64,
+    /// Circulatory lift normal to the effective inflow, drag along it.
+    pub lift_n: f64,
+    pub drag_n: f64,
+    /// Non-circulatory force normal to the chord.
+    pub added_mass_force_n: f64,
+    pub thrust_n: f64,
+    pub normal_force_n: f64,
+    pub pivot_moment_nm: f64,
+    pub power_input_w: f64,
+}
+
+/// Forces of the whole foil, and the derivatives of its lag states.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct FoilOutput {
+    pub lift_n: f64,
+    pub drag_n: f64,
+    /// Force along +x (positive forward).
+    pub thrust_n: f64,
+    /// Force along n (vertical force of a horizontal foil, side force of a vertical one).
+    pub normal_force_n: f64,
+    /// Moment about the pitch axis (positive in the sense of theta).
+    pub pivot_moment_nm: f64,
+    /// Sum of normal force times span coordinate (roll lever arm about the root pivot:
+    /// y for a horizontal foil, the z offset (negative) for a vertical one).
+    pub normal_force_span_moment_nm: f64,
+    /// Sum of thrust times span coordinate.
+    pub thrust_span_moment_nm: f64,
+    /// Power delivered by the foil's motion to the water: -sum(F_n hd) - M theta_d.
+    pub power_input_w: f64,
+    /// Span-weighted mean effective angle of attack.
+    pub angle_of_attack_rad: f64,
+    pub strips: Vec<StripForces>,
+    /// d(state)/dt, same layout as the state vector.
+    pub state_derivative: Vec<f64>,
+}
+
+/// Added-mass coefficients of the whole foil (to put on the left-hand side of the ship's
+/// equations): F_n,nc = -m hdd - s theta_dd + ..., M_nc = -s hdd - i theta_dd + ...
+/// (notes section 2, summed over the wetted strips in deep water).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FoilAddedMass {
+    /// sum pi rho b^2 width, kg.
+    pub normal_kg: f64,
+    /// sum pi rho b^3 a width, kg m.
+    pub coupling_kg_m: f64,
+    /// sum pi rho b^4 (1/8 + a^2) width, kg m^2.
+    pub pitch_kg_m2: f64,
+    /// First and second moments along the span: sum m_i s_i, sum m_i s_i^2.
+    pub normal_span_moment_kg_m: f64,
+    pub normal_span_inertia_kg_m2: f64,
+}
+
+/// A foil: geometry, section polar and options.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Foil {
+    pub geometry: FoilGeometry,
+    pub polar: StaticPolar,
+    pub options: FoilOptions,
+}
+
+/// Inflow quantities of one strip at one instant.
+struct StripFlow {
+    /// Chordwise inflow speed (from the leading edge) and relative inflow speed.
+    v_t: f64,
+    v_rel: f64,
+    /// 3/4-chord downwash into the Wagner states, and the gust downwash (Kuessner path).
+    w34: f64,
+    w_gust: f64,
+    /// Normal relative acceleration of the added-mass term (w_wd - hdd) cos theta.
+    normal_accel: f64,
+}
+
+impl Foil {
+    pub fn new(geometry: FoilGeometry, polar: StaticPolar, options: FoilOptions) -> Result<Self> {
+        in_range("foil.chi", options.chi, 1e-6, 2.0)?;
+        positive("water.density", options.density_kg_m3)?;
+        positive("water.kinematicViscosity", options.kinematic_viscosity_m2_s)?;
+        positive("foil.liftSlope", polar.lift_slope_per_rad)?;
+        in_range("foil.stallAngle", polar.stall_angle_rad, 1e-3, 0.5 * PI)?;
+        positive("foil.stallWidth", polar.stall_width_rad)?;
+        in_range("foil.thickness", polar.thickness_ratio, 0.0, 0.4)?;
+        if let DynamicStall::Oye { tau } = options.dynamic_stall {
+            positive("foil.dynamicStallTau", tau)?;
+        }
+        Ok(Foil {
+            geometry,
+            polar,
+            options,
+        })
+    }
+
+    /// NACA 0012 foil with the default options.
+    pub fn naca0012(planform: Planform, options: FoilOptions) -> Result<Self> {
+        let polar = StaticPolar {
+            thickness_ratio: planform.thickness_ratio,
+            ..StaticPolar::naca0012()
+        };
+        Foil::new(FoilGeometry::new(planform)?, polar, options)
+    }
+
+    pub fn states_per_strip(&self) -> usize {
+        let gust = match self.options.gust_path {
+            GustPath::Wagner => 0,
+            GustPath::Kuessner => 2,
+        };
+        let stall = match self.options.dynamic_stall {
+            DynamicStall::Off => 0,
+            DynamicStall::Oye { .. } => 1,
+        };
+        2 + gust + stall
+    }
+
+    pub fn n_states(&self) -> usize {
+        self.states_per_strip() * self.geometry.strips.len()
+    }
+
+    /// Lag states at rest (no circulation, attached flow).
+    pub fn initial_state(&self) -> Vec<f64> {
+        let m = self.states_per_strip();
+        let mut x = vec![0.0; self.n_states()];
+        if let DynamicStall::Oye { .. } = self.options.dynamic_stall {
+            for j in 0..self.geometry.strips.len() {
+                x[j * m + m - 1] = 1.0;
+            }
+        }
+        x
+    }
+
+    pub fn added_mass(&self) -> FoilAddedMass {
+        let rho = self.options.density_kg_m3;
+        let mut am = FoilAddedMass {
+            normal_kg: 0.0,
+            coupling_kg_m: 0.0,
+            pitch_kg_m2: 0.0,
+            normal_span_moment_kg_m: 0.0,
+            normal_span_inertia_kg_m2: 0.0,
+        };
+        for s in &self.geometry.strips {
+            let b = s.semichord_m();
+            let a = s.theodorsen_a;
+            let m = PI * rho * b * b * s.width_m;
+            am.normal_kg += m;
+            am.coupling_kg_m += m * b * a;
+            am.pitch_kg_m2 += m * b * b * (0.125 + a * a);
+            am.normal_span_moment_kg_m += m * s.span_coordinate_m;
+            am.normal_span_inertia_kg_m2 += m * s.span_coordinate_m.powi(2);
+        }
+        am
+    }
+
+    /// 3D factor AR/(AR + 2) chi, or 1 in 2D.
+    pub fn three_d_factor(&self) -> f64 {
+        if self.options.three_d {
+            let ar = self.geometry.aspect_ratio;
+            ar / (ar + 2.0) * self.options.chi
+        } else {
+            1.0
+        }
+    }
+
+    fn strip_flow(&self, strip: &Strip, input: &FoilInput, si: &StripInput) -> StripFlow {
+        let th = input.pitch_rad;
+        let (sin_t, cos_t) = th.sin_cos();
+        let b = strip.semichord_m();
+        let d34 = b * (0.5 - strip.theodorsen_a);
+        // Relative inflow: axial from ahead, normal (w_w - hd) (notes section 1, nonlinear).
+        let v_x = input.speed_m_s - si.wave_velocity_x_m_s;
+        let v_n = si.wave_velocity_n_m_s - si.normal_velocity_m_s;
+        let v_t = v_x * cos_t - v_n * sin_t;
+        let (w_n_wagner, w_gust, wave_accel) = match self.options.gust_path {
+            GustPath::Wagner => (v_n, 0.0, si.wave_acceleration_n_m_s2),
+            GustPath::Kuessner => (-si.normal_velocity_m_s, si.wave_velocity_n_m_s * cos_t, 0.0),
+        };
+        StripFlow {
+            v_t,
+            v_rel: v_x.hypot(v_n),
+            w34: v_x * sin_t + w_n_wagner * cos_t + d34 * input.pitch_rate_rad_s,
+            w_gust,
+            normal_accel: (wave_accel - si.normal_acceleration_m_s2) * cos_t,
+        }
+    }
+
+    /// Rate 2V/c of the reduced time of a strip.
+    fn reduced_rate(flow: &StripFlow, chord: f64) -> f64 {
+        2.0 * flow.v_rel / chord
+    }
+
+    /// Forces and moments for the lag `state` and the `input`, with the state derivatives.
+    pub fn evaluate(&self, state: &[f64], input: &FoilInput) -> Result<FoilOutput> {
+        let strips = &self.geometry.strips;
+        input.validate(strips.len())?;
+        if state.len() != self.n_states() {
+            return Err(ModelError::InvalidInput {
+                name: "foil.state".into(),
+                reason: format!("{} states, expected {}", state.len(), self.n_states()),
+            });
+        }
+        let m = self.states_per_strip();
+        let rho = self.options.density_kg_m3;
+        let k3d = self.three_d_factor();
+        let th = input.pitch_rad;
+        let thd = input.pitch_rate_rad_s;
+        let thdd = input.pitch_acceleration_rad_s2;
+        let mut out = FoilOutput {
+            state_derivative: vec![0.0; state.len()],
+            ..FoilOutput::default()
+        };
+        let mut span_sum = 0.0;
+        for (j, (strip, si)) in strips.iter().zip(&input.strips).enumerate() {
+            let x = &state[j * m..(j + 1) * m];
+            let dx = &mut out.state_derivative[j * m..(j + 1) * m];
+            let flow = self.strip_flow(strip, input, si);
+            let c = strip.chord_m;
+            let b = 0.5 * c;
+            let a = strip.theodorsen_a;
+            let rate = Self::reduced_rate(&flow, c);
+            // Wagner states: d(lambda_i)/dt = (b_i/T_u)(A_i w34 - lambda_i).
+            let mut w_eff = (1.0 - WAGNER_A[0] - WAGNER_A[1]) * flow.w34 + x[0] + x[1];
+            for i in 0..2 {
+                dx[i] = rate * WAGNER_B[i] * (WAGNER_A[i] * flow.w34 - x[i]);
+            }
+            if self.options.gust_path == GustPath::Kuessner {
+                w_eff += (1.0 - KUESSNER_A[0] - KUESSNER_A[1]) * flow.w_gust + x[2] + x[3];
+                for i in 0..2 {
+                    dx[2 + i] = rate * KUESSNER_B[i] * (KUESSNER_A[i] * flow.w_gust - x[2 + i]);
+                }
+            }
+            let alpha = w_eff.atan2(flow.v_t);
+            let v_eff2 = flow.v_t * flow.v_t + w_eff * w_eff;
+            let f_static = if self.options.stall {
+                self.polar.attached_fraction(alpha)
+            } else {
+                1.0
+            };
+            let f = match self.options.dynamic_stall {
+                DynamicStall::Off => f_static,
+                DynamicStall::Oye { tau } => {
+                    dx[m - 1] = rate / tau * (f_static - x[m - 1]);
+                    x[m - 1].clamp(0.0, 1.0)
+                }
+            };
+            let wet = wetted_fraction(si.submergence_m, c);
+            let fs = if self.options.free_surface {
+                free_surface_factor(si.submergence_m, c)
+            } else {
+                1.0
+            };
+            let q = 0.5 * rho * v_eff2 * c * strip.width_m;
+            let cl = self.polar.lift_with_fraction(alpha, f) * k3d;
+            let lift = q * cl * fs * wet;
+            let mut cd = 0.0;
+            if self.options.viscous_drag {
+                let re = flow.v_rel * c / self.options.kinematic_viscosity_m2_s;
+                cd += self.polar.drag_with_fraction(alpha, f, re);
+            }
+            if self.options.three_d {
+                cd += cl * cl / (PI * self.geometry.aspect_ratio);
+            }
+            let drag = q * cd * wet;
+            // Non-circulatory force and moment per unit span (notes section 2), normal to the chord.
+            let am = PI * rho * b * b * strip.width_m * wet;
+            let l_nc = am * (flow.normal_accel + flow.v_t * thd - b * a * thdd);
+            let m_nc = am
+                * (b * a * flow.normal_accel
+                    - flow.v_t * b * (0.5 - a) * thd
+                    - b * b * (0.125 + a * a) * thdd);
+            // Lift normal to the effective inflow at phi_e = theta - alpha (notes section 7).
+            let phi_e = th - alpha;
+            let (sp, cp) = phi_e.sin_cos();
+            let (st, ct) = th.sin_cos();
+            let thrust = -lift * sp - drag * cp - l_nc * st;
+            let normal = lift * cp - drag * sp + l_nc * ct;
+            let chord_normal_circ = lift * alpha.cos() + drag * alpha.sin();
+            let arm = (strip.pivot_fraction - self.polar.centre_of_pressure(f)) * c;
+            let moment = chord_normal_circ * arm + m_nc;
+            let power = -normal * si.normal_velocity_m_s - moment * thd;
+            out.lift_n += lift;
+            out.drag_n += drag;
+            out.thrust_n += thrust;
+            out.normal_force_n += normal;
+            out.pivot_moment_nm += moment;
+            out.normal_force_span_moment_nm += normal * strip.span_coordinate_m;
+            out.thrust_span_moment_nm += thrust * strip.span_coordinate_m;
+            out.power_input_w += power;
+            out.angle_of_attack_rad += alpha * strip.width_m;
+            span_sum += strip.width_m;
+            out.strips.push(StripForces {
+                angle_of_attack_rad: alpha,
+                lift_n: lift,
+                drag_n: drag,
+                added_mass_force_n: l_nc,
+                thrust_n: thrust,
+                normal_force_n: normal,
+                pivot_moment_nm: moment,
+                power_input_w: power,
+            });
+        }
+        out.angle_of_attack_rad /= span_sum;
+        Ok(out)
+    }
+
+    /// Exact update of the lag states over `dt` for inputs varying linearly from `start` to
+    /// `end` (notes section 1): lambda <- E lambda + A[(1-E) w0 + (1 - (1-E)/ds)(w1 - w0)],
+    /// E = e^{-b ds}, ds = b_i-scaled reduced-time increment with the mean inflow speed.
+    /// The Oye state uses the same formula with f_st at both ends (f_st at the end from the
+    /// already updated circulation).
+    pub fn advance_states(
+        &self,
+        state: &mut [f64],
+        start: &FoilInput,
+        end: &FoilInput,
+        dt: f64,
+    ) -> Result<()> {
+        let strips = &self.geometry.strips;
+        start.validate(strips.len())?;
+        end.validate(strips.len())?;
+        non_negative_step(dt)?;
+        if state.len() != self.n_states() {
+            return Err(ModelError::InvalidInput {
+                name: "foil.state".into(),
+                reason: format!("{} states, expected {}", state.len(), self.n_states()),
+            });
+        }
+        let m = self.states_per_strip();
+        for (j, strip) in strips.iter().enumerate() {
+            let c = strip.chord_m;
+            let f0 = self.strip_flow(strip, start, &start.strips[j]);
+            let f1 = self.strip_flow(strip, end, &end.strips[j]);
+            let rate = 0.5 * (Self::reduced_rate(&f0, c) + Self::reduced_rate(&f1, c));
+            let ds = rate * dt;
+            let x = &mut state[j * m..(j + 1) * m];
+            // Effective downwash at the start (for f_st) before the update.
+            let alpha_at = |x: &[f64], f: &StripFlow| {
+                let mut w = (1.0 - WAGNER_A[0] - WAGNER_A[1]) * f.w34 + x[0] + x[1];
+                if self.options.gust_path == GustPath::Kuessner {
+                    w += (1.0 - KUESSNER_A[0] - KUESSNER_A[1]) * f.w_gust + x[2] + x[3];
+                }
+                w.atan2(f.v_t)
+            };
+            let alpha0 = alpha_at(x, &f0);
+            for i in 0..2 {
+                x[i] = exact_lag_step(x[i], WAGNER_A[i], WAGNER_B[i] * ds, f0.w34, f1.w34);
+            }
+            if self.options.gust_path == GustPath::Kuessner {
+                for i in 0..2 {
+                    let bds = KUESSNER_B[i] * ds;
+                    x[2 + i] = exact_lag_step(x[2 + i], KUESSNER_A[i], bds, f0.w_gust, f1.w_gust);
+                }
+            }
+            if let DynamicStall::Oye { tau } = self.options.dynamic_stall {
+                let alpha1 = alpha_at(x, &f1);
+                let (fs0, fs1) = if self.options.stall {
+                    (
+                        self.polar.attached_fraction(alpha0),
+                        self.polar.attached_fraction(alpha1),
+                    )
+                } else {
+                    (1.0, 1.0)
+                };
+                x[m - 1] = exact_lag_step(x[m - 1], 1.0, ds / tau, fs0, fs1);
+            }
+        }
+        Ok(())
+    }
+}
+
+fn non_negative_step(dt: f64) -> Result<f64> {
+    crate::error::non_negative("solver.step", dt)
+}
+
+/// Exact solution of dl/ds' = gain (A w(s') - l) over bds = gain * ds with w linear in s'.
+fn exact_lag_step(l: f64, a: f64, bds: f64, w0: f64, w1: f64) -> f64 {
+    if bds <= 0.0 {
+        return l;
+    }
+    let e = (-bds).exp();
+    // (1 - (1 - E)/bds) -> bds/2 for small bds (series to avoid cancellation).
+    let ramp = if bds < 1e-4 {
+        bds * (0.5 - bds / 6.0)
+    } else {
+        1.0 - (1.0 - e) / bds
+    };
+    e * l + a * ((1.0 - e) * w0 + ramp * (w1 - w0))
+}
