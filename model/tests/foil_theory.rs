@@ -1,0 +1,395 @@
+//! Foil alone against independent numbers: tabulated Bessel values, the Theodorsen function,
+//! Wagner and Kuessner step responses, harmonic lift, Garrick's plunge thrust, polar, geometry.
+
+use foilhull_model::foil::*;
+use num_complex::Complex64;
+use std::f64::consts::PI;
+
+const RHO: f64 = 1025.0;
+
+/// One 2D strip, chord 1 m, pivot at `pivot` chord fraction.
+fn section(pivot: f64, options: FoilOptions) -> Foil {
+    let p = Planform {
+        arrangement: Arrangement::Horizontal,
+        span_m: 1.0,
+        chord_root_m: 1.0,
+        chord_tip_m: 1.0,
+        sweep_rad: 0.0,
+        pivot_fraction: pivot,
+        thickness_ratio: 0.12,
+        strips: 1,
+    };
+    Foil::naca0012(p, options).unwrap()
+}
+
+fn input(u: f64, h: (f64, f64, f64), th: (f64, f64, f64), w_wave: f64) -> FoilInput {
+    FoilInput {
+        speed_m_s: u,
+        pitch_rad: th.0,
+        pitch_rate_rad_s: th.1,
+        pitch_acceleration_rad_s2: th.2,
+        strips: vec![StripInput {
+            normal_displacement_m: h.0,
+            normal_velocity_m_s: h.1,
+            normal_acceleration_m_s2: h.2,
+            wave_velocity_n_m_s: w_wave,
+            submergence_m: f64::INFINITY,
+            ..StripInput::default()
+        }],
+    }
+}
+
+#[test]
+fn bessel_functions_match_tables() {
+    // Abramowitz & Stegun table 9.1 (x = 30 and 0.1: mpmath 1.3 besselj/bessely).
+    let table = [
+        (
+            1.0,
+            0.765_197_686_6,
+            0.440_050_585_7,
+            0.088_256_964_2,
+            -0.781_212_821_3,
+        ),
+        (
+            5.0,
+            -0.177_596_771_3,
+            -0.327_579_137_6,
+            -0.308_517_625_2,
+            0.147_863_143_4,
+        ),
+        (
+            10.0,
+            -0.245_935_764_5,
+            0.043_472_746_2,
+            0.055_671_167_3,
+            0.249_015_424_2,
+        ),
+        (
+            0.1,
+            0.997_501_562_1,
+            0.049_937_526_0,
+            -1.534_238_651_4,
+            -6.458_951_094_7,
+        ),
+        (
+            30.0,
+            -0.086_367_983_6,
+            -0.118_751_062_6,
+            -0.117_295_731_7,
+            0.084_425_570_7,
+        ),
+    ];
+    for (x, j0, j1, y0, y1) in table {
+        let (a, b, c, d) = bessel_j0_j1_y0_y1(x).unwrap();
+        for (got, want) in [(a, j0), (b, j1), (c, y0), (d, y1)] {
+            assert!((got - want).abs() < 2e-9, "x = {x}: {got} vs {want}");
+        }
+    }
+    assert!(bessel_j0_j1_y0_y1(0.0).is_err());
+    assert!(bessel_j0_j1_y0_y1(f64::NAN).is_err());
+}
+
+#[test]
+fn theodorsen_function_check_values() {
+    // reference/foil-notes.md section 1.
+    let checks = [
+        (0.1, (0.8319, -0.1723), (0.8298, -0.1627)),
+        (0.5, (0.5979, -0.1507), (0.5900, -0.1627)),
+        (1.0, (0.5394, -0.1003), (0.5280, -0.0997)),
+    ];
+    for (k, exact, jones) in checks {
+        let c = theodorsen_exact(k).unwrap();
+        let j = theodorsen_jones(k);
+        assert!(
+            (c.re - exact.0).abs() < 1e-4 && (c.im - exact.1).abs() < 1e-4,
+            "k={k}: {c}"
+        );
+        assert!(
+            (j.re - jones.0).abs() < 1e-4 && (j.im - jones.1).abs() < 1e-4,
+            "k={k}: {j}"
+        );
+    }
+    // Sears: the core seed's form 2i/(pi k (H1 + i H0))... checked against the classical
+    // [J0 - i J1] C + i J1 through |S| -> 1 at k -> 0 and the known |S(1)| ~ 0.4 (Sears 1941).
+    let s0 = sears_exact(1e-3).unwrap();
+    assert!((s0.norm() - 1.0).abs() < 0.01, "{s0}");
+    let s1 = sears_exact(1.0).unwrap();
+    assert!((s1.norm() - 0.40).abs() < 0.02, "|S(1)| = {}", s1.norm());
+}
+
+/// Circulatory lift of a 2D strip after a step in the 3/4-chord downwash, normalised by
+/// pi rho U c w0, at reduced times s.
+fn step_response(gust: GustPath, s_values: &[f64]) -> Vec<f64> {
+    let u = 2.0;
+    let w0 = 1e-4 * u;
+    let mut options = FoilOptions::linear_2d(RHO);
+    options.gust_path = gust;
+    let foil = section(0.25, options);
+    let inp = match gust {
+        // Plunging down at w0: downwash w34 = w0.
+        GustPath::Wagner => input(u, (0.0, -w0, 0.0), (0.0, 0.0, 0.0), 0.0),
+        GustPath::Kuessner => input(u, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), w0),
+    };
+    let mut x = foil.initial_state();
+    let mut s_now = 0.0;
+    let mut out = Vec::new();
+    for &s in s_values {
+        let dt = (s - s_now) * 0.5 / u; // c = 1: t = s c/(2U)
+        foil.advance_states(&mut x, &inp, &inp, dt).unwrap();
+        s_now = s;
+        let f = foil.evaluate(&x, &inp).unwrap();
+        out.push(f.lift_n / (PI * RHO * u * 1.0 * w0));
+    }
+    out
+}
+
+#[test]
+fn wagner_step_response_matches_table() {
+    let s = [0.0, 1.0, 5.0, 10.0, 20.0];
+    let phi = step_response(GustPath::Wagner, &s);
+    let table = [0.5, 0.594, 0.794, 0.879, 0.933];
+    for (i, (got, want)) in phi.iter().zip(table).enumerate() {
+        println!("Wagner phi({}) = {got:.4} (table {want})", s[i]);
+        assert!(
+            (got - want).abs() < 1.5e-3,
+            "phi({}) = {got} vs {want}",
+            s[i]
+        );
+        assert!((got - wagner_jones(s[i])).abs() < 1e-6);
+    }
+}
+
+#[test]
+fn kuessner_step_response_matches_table() {
+    let s = [0.0, 1.0, 5.0, 10.0, 20.0];
+    let psi = step_response(GustPath::Kuessner, &s);
+    let table = [0.0, 0.377, 0.736, 0.864, 0.963];
+    for (i, (got, want)) in psi.iter().zip(table).enumerate() {
+        println!("Kuessner psi({}) = {got:.4} (table {want})", s[i]);
+        assert!(
+            (got - want).abs() < 1.5e-3,
+            "psi({}) = {got} vs {want}",
+            s[i]
+        );
+        assert!((got - kuessner(s[i])).abs() < 1e-6);
+    }
+}
+
+/// Steady-state harmonic run of a 2D strip: returns (complex lift amplitude per span,
+/// mean thrust, mean input power). Motion h = Re(h0 e^{iwt}), theta = Re(th0 e^{iwt}).
+fn harmonic_run(k: f64, pivot: f64, h0: Complex64, th0: Complex64) -> (Complex64, f64, f64) {
+    let u = 1.0;
+    let b = 0.5;
+    let w = k * u / b;
+    let period = 2.0 * PI / w;
+    let n_per = 400;
+    let dt = period / n_per as f64;
+    let settle = (160.0 / period).ceil() as usize;
+    let foil = section(pivot, FoilOptions::linear_2d(RHO));
+    let motion = |t: f64| {
+        let e = Complex64::from_polar(1.0, w * t);
+        let iw = Complex64::new(0.0, w);
+        let h = (h0 * e, h0 * e * iw, h0 * e * iw * iw);
+        let th = (th0 * e, th0 * e * iw, th0 * e * iw * iw);
+        input(
+            u,
+            (h.0.re, h.1.re, h.2.re),
+            (th.0.re, th.1.re, th.2.re),
+            0.0,
+        )
+    };
+    let mut x = foil.initial_state();
+    let mut t = 0.0;
+    let mut prev = motion(0.0);
+    let (mut lift, mut thrust, mut power) = (Complex64::new(0.0, 0.0), 0.0, 0.0);
+    for n in 0..(settle + 1) * n_per {
+        let next = motion(t + dt);
+        foil.advance_states(&mut x, &prev, &next, dt).unwrap();
+        t += dt;
+        prev = next;
+        if n >= settle * n_per {
+            let f = foil.evaluate(&x, &prev).unwrap();
+            lift += f.normal_force_n * Complex64::from_polar(1.0, -w * t);
+            thrust += f.thrust_n;
+            power += f.power_input_w;
+        }
+    }
+    let np = n_per as f64;
+    (lift * 2.0 / np, thrust / np, power / np)
+}
+
+/// Theodorsen's lift per span (h up, theta nose up), with a given C(k).
+fn theodorsen_lift(k: f64, pivot: f64, h0: Complex64, th0: Complex64, c: Complex64) -> Complex64 {
+    let (u, b) = (1.0, 0.5);
+    let a = 2.0 * pivot - 1.0;
+    let iw = Complex64::new(0.0, k * u / b);
+    let nc = PI * RHO * b * b * (-iw * iw * h0 + u * iw * th0 - b * a * iw * iw * th0);
+    let circ = 2.0 * PI * RHO * u * b * c * (-iw * h0 + u * th0 + b * (0.5 - a) * iw * th0);
+    nc + circ
+}
+
+#[test]
+fn harmonic_plunge_and_pitch_reproduce_theodorsen() {
+    let pivot = 1.0 / 3.0;
+    let cases = [
+        (
+            "plunge",
+            Complex64::new(1e-3, 0.0),
+            Complex64::new(0.0, 0.0),
+        ),
+        ("pitch", Complex64::new(0.0, 0.0), Complex64::new(1e-3, 0.0)),
+        (
+            "both",
+            Complex64::new(1e-3, 0.0),
+            Complex64::from_polar(1e-3, 1.2),
+        ),
+    ];
+    for k in [0.05, 0.1, 0.2, 0.5, 1.0, 2.0] {
+        for (name, h0, th0) in cases {
+            let (l, _, _) = harmonic_run(k, pivot, h0, th0);
+            let lj = theodorsen_lift(k, pivot, h0, th0, theodorsen_jones(k));
+            let le = theodorsen_lift(k, pivot, h0, th0, theodorsen_exact(k).unwrap());
+            let err_jones = (l - lj).norm() / lj.norm();
+            let err_exact = (l - le).norm() / le.norm();
+            let fit_error = (lj - le).norm() / le.norm();
+            println!(
+                "k={k:4} {name:6}: |L|/|L_jones| = {:.5}, phase diff {:+.5} rad, \
+                 err vs Jones {err_jones:.2e}, vs exact {err_exact:.4} (Jones fit error {fit_error:.4})",
+                l.norm() / lj.norm(),
+                (l / lj).arg()
+            );
+            assert!(err_jones < 0.005, "k={k} {name}: {err_jones}");
+            assert!(
+                err_exact <= fit_error + 0.001,
+                "k={k} {name}: {err_exact} vs {fit_error}"
+            );
+        }
+    }
+}
+
+#[test]
+fn garrick_plunge_thrust_and_efficiency() {
+    let h0c = 0.01;
+    for k in [0.1, 0.5, 1.0, 2.0] {
+        let (_, t, p) = harmonic_run(k, 0.25, Complex64::new(h0c, 0.0), Complex64::new(0.0, 0.0));
+        let q = 0.5 * RHO * 1.0 * 1.0; // 1/2 rho U^2 c, U = 1, c = 1
+        let ct = t / q;
+        let cp = p / q; // U = 1
+        let eta = t / p;
+        let garrick = |c: Complex64| {
+            let base = 4.0 * PI * k * k * h0c * h0c;
+            (base * c.norm_sqr(), base * c.re, c.norm_sqr() / c.re)
+        };
+        let (ct_j, cp_j, eta_j) = garrick(theodorsen_jones(k));
+        let (ct_e, cp_e, eta_e) = garrick(theodorsen_exact(k).unwrap());
+        println!(
+            "k={k}: C_T {ct:.6} (Garrick Jones {ct_j:.6}, exact {ct_e:.6}), C_P {cp:.6} \
+             ({cp_j:.6}, {cp_e:.6}), eta {eta:.4} ({eta_j:.4}, {eta_e:.4})"
+        );
+        assert!((ct / ct_j - 1.0).abs() < 0.005, "C_T k={k}");
+        assert!((cp / cp_j - 1.0).abs() < 0.005, "C_P k={k}");
+        assert!((eta / eta_j - 1.0).abs() < 0.005, "eta k={k}");
+        let jones_err = (ct_j / ct_e - 1.0).abs();
+        assert!(
+            (ct / ct_e - 1.0).abs() <= jones_err + 0.002,
+            "C_T vs exact k={k}"
+        );
+    }
+}
+
+#[test]
+fn static_polar_slope_and_stall() {
+    let p = StaticPolar::naca0012();
+    let slope = (p.lift(0.01) - p.lift(-0.01)) / 0.02;
+    assert!((slope / (2.0 * PI) - 1.0).abs() < 1e-3, "slope {slope}");
+    let (mut best, mut a_best) = (0.0, 0.0);
+    for i in 0..3000 {
+        let a = (i as f64 * 0.01).to_radians();
+        if p.lift(a) > best {
+            best = p.lift(a);
+            a_best = a.to_degrees();
+        }
+    }
+    println!("C_Lmax = {best:.3} at {a_best:.2} deg");
+    assert!((12.0..=16.0).contains(&a_best));
+    assert!((1.1..=1.5).contains(&best));
+    // Post-stall: flat-plate normal force C_N ~ 2 sin alpha.
+    for deg in [45.0f64, 70.0, 90.0] {
+        let a = deg.to_radians();
+        let f = p.attached_fraction(a);
+        let cn = p.lift(a) * a.cos() + p.drag_with_fraction(a, f, 1e7) * a.sin();
+        assert!(
+            (cn / (2.0 * a.sin()) - 1.0).abs() < 0.02,
+            "C_N({deg}) = {cn}"
+        );
+    }
+    assert!((p.lift(-0.2) + p.lift(0.2)).abs() < 1e-12);
+}
+
+#[test]
+fn free_surface_factor_and_emergence() {
+    for (hc, want) in [(0.5, 0.833), (1.0, 0.944), (2.0, 0.985)] {
+        assert!((free_surface_factor(hc, 1.0) - want).abs() < 1e-3);
+    }
+    let mut options = FoilOptions::linear_2d(RHO);
+    options.free_surface = true;
+    let foil = section(0.25, options);
+    let mut inp = input(5.0, (0.0, 0.0, 0.0), (0.05, 0.0, 0.0), 0.0);
+    inp.strips[0].submergence_m = -0.1;
+    let x = foil.initial_state();
+    let f = foil.evaluate(&x, &inp).unwrap();
+    assert_eq!(f.normal_force_n, 0.0);
+    inp.strips[0].submergence_m = 1.0;
+    let deep = foil
+        .evaluate(&x, &input(5.0, (0.0, 0.0, 0.0), (0.05, 0.0, 0.0), 0.0))
+        .unwrap();
+    let near = foil.evaluate(&x, &inp).unwrap();
+    assert!((near.lift_n / deep.lift_n - free_surface_factor(1.0, 1.0)).abs() < 1e-12);
+}
+
+#[test]
+fn rk4_on_state_derivatives_matches_exact_update() {
+    let options = FoilOptions {
+        dynamic_stall: DynamicStall::Oye { tau: 3.0 },
+        ..FoilOptions::default()
+    };
+    let foil = Foil::naca0012(Planform::seed_horizontal(), options).unwrap();
+    let n = foil.geometry.strips.len();
+    let mk = |t: f64| FoilInput {
+        speed_m_s: 5.0,
+        pitch_rad: 0.1 * (1.3 * t).sin(),
+        pitch_rate_rad_s: 0.13 * (1.3 * t).cos(),
+        pitch_acceleration_rad_s2: -0.169 * (1.3 * t).sin(),
+        strips: vec![
+            StripInput {
+                normal_velocity_m_s: 0.8 * (1.3 * t).cos(),
+                submergence_m: 3.0,
+                ..StripInput::default()
+            };
+            n
+        ],
+    };
+    let dt = 1e-3;
+    let mut exact = foil.initial_state();
+    let mut rk = foil.initial_state();
+    let mut t = 0.0;
+    for _ in 0..2000 {
+        foil.advance_states(&mut exact, &mk(t), &mk(t + dt), dt)
+            .unwrap();
+        let d = |x: &[f64], tt: f64| foil.evaluate(x, &mk(tt)).unwrap().state_derivative;
+        let k1 = d(&rk, t);
+        let y2: Vec<f64> = rk.iter().zip(&k1).map(|(y, k)| y + 0.5 * dt * k).collect();
+        let k2 = d(&y2, t + 0.5 * dt);
+        let y3: Vec<f64> = rk.iter().zip(&k2).map(|(y, k)| y + 0.5 * dt * k).collect();
+        let k3 = d(&y3, t + 0.5 * dt);
+        let y4: Vec<f64> = rk.iter().zip(&k3).map(|(y, k)| y + dt * k).collect();
+        let k4 = d(&y4, t + dt);
+        for i in 0..rk.len() {
+            rk[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+        t += dt;
+    }
+    for (a, b) in exact.iter().zip(&rk) {
+        assert!((a - b).abs() < 1e-4 * (1.0 + b.abs()), "{a} vs {b}");
+    }
+}
