@@ -109,12 +109,19 @@ fn theodorsen_function_check_values() {
             "k={k}: {j}"
         );
     }
-    // Sears: the core seed's form 2i/(pi k (H1 + i H0))... checked against the classical
-    // [J0 - i J1] C + i J1 through |S| -> 1 at k -> 0 and the known |S(1)| ~ 0.4 (Sears 1941).
-    let s0 = sears_exact(1e-3).unwrap();
-    assert!((s0.norm() - 1.0).abs() < 0.01, "{s0}");
-    let s1 = sears_exact(1.0).unwrap();
-    assert!((s1.norm() - 0.40).abs() < 0.02, "|S(1)| = {}", s1.norm());
+    // Sears S(k) = [J0 - i J1] C + i J1, equal to the core seed's 2i/(pi k (H1 + i H0)):
+    // values from mpmath 1.3 (hankel2, besselj), an independent implementation.
+    for (k, re, im) in [
+        (0.1, 0.821_241_247, -0.163_478_448),
+        (0.5, 0.524_632_784, -0.044_028_909),
+        (1.0, 0.368_649_166, 0.125_943_361),
+    ] {
+        let s = sears_exact(k).unwrap();
+        assert!(
+            (s.re - re).abs() < 1e-8 && (s.im - im).abs() < 1e-8,
+            "S({k}) = {s}"
+        );
+    }
 }
 
 /// Circulatory lift of a 2D strip after a step in the 3/4-chord downwash, normalised by
@@ -392,4 +399,41 @@ fn rk4_on_state_derivatives_matches_exact_update() {
     for (a, b) in exact.iter().zip(&rk) {
         assert!((a - b).abs() < 1e-4 * (1.0 + b.abs()), "{a} vs {b}");
     }
+}
+
+#[test]
+fn oye_dynamic_stall_relaxes_to_the_static_polar() {
+    let tau = 3.0;
+    let options = FoilOptions {
+        stall: true,
+        dynamic_stall: DynamicStall::Oye { tau },
+        ..FoilOptions::linear_2d(RHO)
+    };
+    let foil = section(0.25, options);
+    let u = 2.0;
+    let alpha = 25f64.to_radians();
+    let inp = input(u, (0.0, 0.0, 0.0), (alpha, 0.0, 0.0), 0.0);
+    // Steady circulation (lambda_i = A_i w34) with attached flow (f = 1) at t = 0.
+    let w34 = u * alpha.sin();
+    let mut x = vec![WAGNER_A[0] * w34, WAGNER_A[1] * w34, 1.0];
+    let p = foil.polar;
+    let q = 0.5 * RHO * u * u * 1.0;
+    let cl_with = |f: f64| p.lift_with_fraction(alpha, f);
+    let l0 = foil.evaluate(&x, &inp).unwrap().lift_n;
+    assert!(
+        (l0 / q - cl_with(1.0)).abs() < 1e-9,
+        "attached overshoot at t = 0"
+    );
+    // Reduced time s = 2 V t/c: f(s) = f_st + (1 - f_st) e^{-s/tau}.
+    let f_st = p.attached_fraction(alpha);
+    let s = 3.0;
+    foil.advance_states(&mut x, &inp, &inp, s * 0.5 / u)
+        .unwrap();
+    let f_expected = f_st + (1.0 - f_st) * (-s / tau).exp();
+    let l = foil.evaluate(&x, &inp).unwrap().lift_n;
+    assert!((l / q - cl_with(f_expected)).abs() < 1e-9);
+    foil.advance_states(&mut x, &inp, &inp, 100.0).unwrap();
+    let l_inf = foil.evaluate(&x, &inp).unwrap().lift_n;
+    assert!((l_inf / q - p.lift(alpha)).abs() < 1e-9);
+    assert!(l0 > 2.0 * l_inf, "dynamic overshoot {l0} vs static {l_inf}");
 }
