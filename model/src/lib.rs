@@ -18,6 +18,7 @@
 
 pub mod dof;
 pub mod error;
+pub mod foil_linear;
 pub mod frequency_domain;
 pub mod hull;
 pub mod hydrodynamics;
