@@ -42,7 +42,7 @@ fn theodorsen_matches_tabulated_values_and_sears_its_bessel_form() {
     }
     for k in [0.01, 0.1, 0.3, 1.0, 3.0] {
         // Sears S(k) = (J0 - i J1) C(k) + i J1 (independent form).
-        let (j0, j1) = (libm_j0(k), libm_j1(k));
+        let (j0, j1) = (series_j0(k), series_j1(k));
         let expected = Complex64::new(j0, -j1) * theodorsen(k).unwrap() + Complex64::new(0.0, j1);
         let s = sears(k).unwrap();
         assert!((s - expected).norm() < 1e-10, "S({k}) = {s} vs {expected}");
@@ -52,14 +52,15 @@ fn theodorsen_matches_tabulated_values_and_sears_its_bessel_form() {
 }
 
 // J0, J1 by their power series (independent of the library's libm path).
-fn libm_j0(x: f64) -> f64 {
+fn series_j0(x: f64) -> f64 {
     bessel_series(0, x)
 }
-fn libm_j1(x: f64) -> f64 {
+fn series_j1(x: f64) -> f64 {
     bessel_series(1, x)
 }
 fn bessel_series(n: i32, x: f64) -> f64 {
-    let mut term = (0.5 * x).powi(n) / if n == 1 { 1.0 } else { 1.0 };
+    // (x/2)^n / n! for n = 0, 1.
+    let mut term = (0.5 * x).powi(n);
     let mut sum = term;
     for m in 1..60 {
         term *= -(0.25 * x * x) / (m as f64 * (m + n) as f64);

@@ -1,0 +1,163 @@
+//! The core seed's (Belibassakis & Politis 2013) linear results next to FoilHull's linear wing
+//! theory (`foil_linear`, C = S = 1, chi = 1, w = 0.5, nothing tuned): heave and pitch RAO peaks
+//! with and without the horizontal wing at 5.5 m/s (seed Fig. 7), mean thrust of the horizontal
+//! wing in sea condition 5 head seas (seed section 6), the vertical wing at 10.6 kn in
+//! beta = 150 and 90 deg, and thrust as % of calm-water resistance for sea conditions 1-5
+//! (seed Fig. 14, Table 2). Run: cargo run --release -p foilhull-model --example seed_comparison
+
+use foilhull_model::foil_linear::{
+    rao_with_wings, sea_statistics, LinearFoilOptions, LinearWing, PitchReference,
+};
+use foilhull_model::frequency_domain::rao;
+use foilhull_model::hull::Hull;
+use foilhull_model::ship::ShipDefinition;
+use foilhull_model::strip::{hydro_database, StripOptions};
+use foilhull_model::water::Water;
+use foilhull_model::waves::Spectrum;
+use std::f64::consts::PI;
+
+const KNOTS: f64 = 1852.0 / 3600.0;
+const KP: f64 = 9.80665;
+/// Seed Table 2: (Hs, Tp) of sea conditions 1-5.
+const SEA_CONDITIONS: [(f64, f64); 5] =
+    [(1.0, 7.0), (2.0, 8.0), (3.0, 9.0), (4.0, 10.0), (5.0, 11.0)];
+/// Seed Table 1: calm-water resistance (kp) at 10.6 and 12.9 kn.
+const RESISTANCE_KP: [(f64, f64); 2] = [(10.6, 1504.0), (12.9, 3465.0)];
+
+type Res<T> = foilhull_model::Result<T>;
+
+fn ship(speed: f64) -> Res<ShipDefinition> {
+    let hull = Hull::default_ship()?;
+    let db = hydro_database(&hull, &StripOptions::default_for(&hull, speed))?;
+    ShipDefinition::new(hull, db, Water::default(), speed, 0.04)
+}
+
+fn omegas() -> Vec<f64> {
+    (0..=460).map(|i| 0.2 + 0.005 * i as f64).collect()
+}
+
+fn fig7(opt: &LinearFoilOptions) -> Res<()> {
+    let def = ship(5.5)?;
+    let wing = LinearWing::seed_horizontal();
+    let l = def.hull.length_m;
+    let mut peaks = [(0.0, 0.0); 4];
+    for i in 0..=250 {
+        let lol = 0.5 + 0.01 * i as f64;
+        let k = 2.0 * PI / (lol * l);
+        let w = (k * 9.81).sqrt();
+        let bare = rao(&def, w, PI)?.motion;
+        let with = rao_with_wings(&def, &[wing], opt, w, PI)?.rao.motion;
+        let values = [
+            bare[1].norm(),
+            with[1].norm(),
+            bare[3].norm() / k,
+            with[3].norm() / k,
+        ];
+        for (p, v) in peaks.iter_mut().zip(values) {
+            if v > p.1 {
+                *p = (lol, v);
+            }
+        }
+    }
+    println!("Seed Fig. 7 (head seas, U = 5.5 m/s, w = 0.5): the text gives no peak values, only");
+    println!("'significant reduction' of heave near resonance and of pitch for lambda > L.");
+    println!("  RAO peak            bare hull (lambda/L)   with wing (lambda/L)   change");
+    for (name, b, h) in [
+        ("heave/A", peaks[0], peaks[1]),
+        ("pitch/(kA)", peaks[2], peaks[3]),
+    ] {
+        println!(
+            "  {name:<18} {:8.3} ({:4.2})        {:8.3} ({:4.2})       {:+5.1} %",
+            b.1,
+            b.0,
+            h.1,
+            h.0,
+            100.0 * (h.1 / b.1 - 1.0)
+        );
+    }
+    Ok(())
+}
+
+fn mean_thrust_kp(
+    def: &ShipDefinition,
+    wing: LinearWing,
+    opt: &LinearFoilOptions,
+    sc: (f64, f64),
+    heading_deg: f64,
+) -> Res<(f64, f64)> {
+    let s = Spectrum::Bretschneider {
+        hs_m: sc.0,
+        tp_s: sc.1,
+    };
+    let st = sea_statistics(
+        def,
+        &[wing],
+        opt,
+        s.density_fn(),
+        heading_deg.to_radians(),
+        &omegas(),
+    )?;
+    Ok((
+        st.wings[0].mean_thrust_n / KP,
+        st.wings[0].roll_moment_significant / KP,
+    ))
+}
+
+fn main() -> Res<()> {
+    let opt = LinearFoilOptions::default();
+    let absolute = LinearFoilOptions {
+        pitch_reference: PitchReference::Absolute,
+        ..opt
+    };
+    fig7(&opt)?;
+    let h = LinearWing::seed_horizontal();
+    let v = LinearWing::seed_vertical();
+    let ships = [ship(10.6 * KNOTS)?, ship(12.9 * KNOTS)?];
+
+    println!("\nHorizontal wing, sea condition 5 (Hs 5 m, Tp 11 s, Bretschneider), head seas:");
+    println!("  speed    seed Tav    FoilHull (hull-referenced pitch, eq. 13)   (absolute, eq. 3)");
+    for (def, (kn, seed)) in ships.iter().zip([(10.6, 2900.0), (12.9, 2000.0)]) {
+        let (t, _) = mean_thrust_kp(def, h, &opt, SEA_CONDITIONS[4], 180.0)?;
+        let (ta, _) = mean_thrust_kp(def, h, &absolute, SEA_CONDITIONS[4], 180.0)?;
+        println!(
+            "  {kn:4.1} kn  {seed:6.0} kp   {t:8.0} kp                               {ta:8.0} kp"
+        );
+    }
+
+    println!("\nVertical wing-keel, 10.6 kn, sea condition 5:");
+    println!(
+        "  beta     seed T    FoilHull T    seed anti-roll   FoilHull roll moment (2 sqrt m0)"
+    );
+    for (beta, seed_t, seed_m) in [(150.0, 150.0, 8220.0), (90.0, 750.0, 22360.0)] {
+        let (t, m) = mean_thrust_kp(&ships[0], v, &opt, SEA_CONDITIONS[4], beta)?;
+        println!(
+            "  {beta:3.0} deg {seed_t:6.0} kp  {t:8.0} kp    {seed_m:7.0} kp m      {m:8.0} kp m"
+        );
+    }
+
+    println!(
+        "\nThrust as % of calm-water resistance (seed Table 1: 1504 kp at 10.6 kn, 3465 kp at"
+    );
+    println!("12.9 kn). Seed Fig. 14 text: horizontal 190 % (10.6 kn) and 60 % (12.9 kn) at SC 5;");
+    println!(
+        "vertical 10 % (150 deg) to 50 % (90 deg) at SC 5; other sea conditions only plotted."
+    );
+    println!("  SC  Hs  Tp   horiz 10.6 kn  horiz 12.9 kn  vert 150 deg  vert 90 deg");
+    for (i, &sc) in SEA_CONDITIONS.iter().enumerate() {
+        let h0 = mean_thrust_kp(&ships[0], h, &opt, sc, 180.0)?.0 / RESISTANCE_KP[0].1;
+        let h1 = mean_thrust_kp(&ships[1], h, &opt, sc, 180.0)?.0 / RESISTANCE_KP[1].1;
+        let v150 = mean_thrust_kp(&ships[0], v, &opt, sc, 150.0)?.0 / RESISTANCE_KP[0].1;
+        let v90 = mean_thrust_kp(&ships[0], v, &opt, sc, 90.0)?.0 / RESISTANCE_KP[0].1;
+        println!(
+            "  {}  {:.0}  {:2.0}   {:10.1} %   {:10.1} %   {:9.1} %  {:9.1} %",
+            i + 1,
+            sc.0,
+            sc.1,
+            100.0 * h0,
+            100.0 * h1,
+            100.0 * v150,
+            100.0 * v90
+        );
+    }
+    Ok(())
+}
