@@ -7,7 +7,10 @@
 //! both produce, and the STF speed terms), `roll_damping` (viscous roll damping), `radiation`
 //! (Cummins memory: retardation, fitted state space, convolution), `waves`, `ship` and
 //! `integrator` (time domain), `frequency_domain` (RAOs, spectra, natural frequencies).
-//! Sign conventions live in `dof`, water properties and the dispersion relation in `water`.
+//! `foil` (the unsteady time-domain foil: Wagner states, added mass, polar with stall,
+//! free surface) and `foil_linear` (the core seed's linearised wing terms, eqs. 14-35, in the
+//! frequency domain). Sign conventions live in `dof`, water properties and the dispersion
+//! relation in `water`.
 //!
 //! A typical use: `Hull::default_ship()` -> `strip::hydro_database` (or
 //! `wamit::read_database`) -> `ship::ShipDefinition::new` -> `frequency_domain::rao`, or
@@ -19,6 +22,7 @@
 pub mod dof;
 pub mod error;
 pub mod foil;
+pub mod foil_linear;
 pub mod frequency_domain;
 pub mod hull;
 pub mod hydrodynamics;
