@@ -200,6 +200,10 @@ pub struct Ship {
     time_s: f64,
     external_force: [f64; 4],
     rk4: Rk4,
+    /// Foils attached to the hull (None: the bare ship, exactly as before).
+    coupling: Option<FoilCoupling>,
+    /// Start of the foils' running means (s).
+    average_start_s: f64,
 }
 
 fn restrict4(m: &Matrix6<f64>) -> Matrix4<f64> {
@@ -216,6 +220,18 @@ impl Ship {
         radiation: &RadiationModel,
         waves: WaveField,
         options: TimeDomainOptions,
+    ) -> Result<Self> {
+        Self::with_foils(def, radiation, waves, options, Vec::new())
+    }
+
+    /// The ship with `foils` attached (two-way coupling, see `ShipFoil`); with no foils this
+    /// is `Ship::new`.
+    pub fn with_foils(
+        def: &ShipDefinition,
+        radiation: &RadiationModel,
+        waves: WaveField,
+        options: TimeDomainOptions,
+        foils: Vec<ShipFoil>,
     ) -> Result<Self> {
         crate::error::positive("solver.step", options.solver_step_s)?;
         if radiation.dofs != SHIP_DOFS {
@@ -329,6 +345,17 @@ impl Ship {
                 )?)
             }
         };
+        let coupling = if foils.is_empty() {
+            None
+        } else {
+            Some(FoilCoupling::new(def, &mass, foils, offset)?)
+        };
+        let mut state = vec![0.0; offset];
+        if let Some(c) = &coupling {
+            state.resize(c.end, 0.0);
+            c.reset_states(&mut state);
+        }
+        let n_state = state.len();
         Ok(Self {
             roll_critical_damping: def.roll_critical_damping,
             linear: LinearTerms {
@@ -341,10 +368,12 @@ impl Ship {
             waves,
             options,
             convolution,
-            state: vec![0.0; offset],
+            state,
             time_s: 0.0,
             external_force: [0.0; 4],
-            rk4: Rk4::new(offset),
+            rk4: Rk4::new(n_state),
+            coupling,
+            average_start_s: 0.0,
         })
     }
 }
@@ -360,6 +389,7 @@ struct Dynamics<'a> {
     memory_extrapolation: Option<(f64, [f64; 4], [f64; 4])>,
     /// Excitation precomputed at the RK4 stage times (t, t + h/2, t + h) of the step.
     excitation_at_stages: Option<[(f64, [f64; 4]); 3]>,
+    coupling: Option<&'a FoilCoupling>,
 }
 
 /// Excitation sums at t, t + h/2 and t + h with one sin/cos per component: the later times
@@ -422,6 +452,9 @@ impl Dynamics<'_> {
 
     /// Accelerations from positions, velocities and memory (the rigid-body equation).
     fn acceleration(&self, t: f64, y: &[f64]) -> [f64; 4] {
+        if let Some(c) = self.coupling {
+            return self.coupled(c, t, y).acceleration;
+        }
         let fe = self.excitation_force(t);
         let mu = self.memory_force(t, y);
         let l = self.linear;
@@ -440,6 +473,9 @@ impl Dynamics<'_> {
 
 impl OdeSystem for Dynamics<'_> {
     fn dimension(&self) -> usize {
+        if let Some(c) = self.coupling {
+            return c.end;
+        }
         8 + self
             .channels
             .iter()
@@ -449,7 +485,13 @@ impl OdeSystem for Dynamics<'_> {
 
     fn derivative(&self, t: f64, y: &[f64], dydt: &mut [f64]) {
         dydt[..4].copy_from_slice(&y[4..8]);
-        dydt[4..8].copy_from_slice(&self.acceleration(t, y));
+        if let Some(c) = self.coupling {
+            let solved = self.coupled(c, t, y);
+            dydt[4..8].copy_from_slice(&solved.acceleration);
+            c.write_state_derivatives(&solved, dydt);
+        } else {
+            dydt[4..8].copy_from_slice(&self.acceleration(t, y));
+        }
         for ch in self.channels {
             let n = ch.order();
             let w = &y[ch.offset..ch.offset + n];
@@ -476,6 +518,7 @@ impl Ship {
                 .as_ref()
                 .map(|c| c.extrapolation(self.time_s)),
             excitation_at_stages: None,
+            coupling: self.coupling.as_ref(),
         }
     }
 
@@ -552,6 +595,9 @@ impl Ship {
         if let Some(conv) = self.convolution.as_mut() {
             conv.hold(displacement);
         }
+        if let Some(c) = &self.coupling {
+            c.reset_states(&mut self.state);
+        }
         Ok(())
     }
 
@@ -579,6 +625,7 @@ impl Ship {
                     t,
                     h,
                 )),
+                coupling: self.coupling.as_ref(),
             };
             self.rk4.step(&dynamics, t, &mut self.state, h);
             // The last sub-step lands exactly on the end of the interval.
@@ -793,5 +840,507 @@ impl Ship {
         self.state.copy_from_slice(state);
         self.time_s = time_s;
         Ok(())
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Foils attached to the hull (issue 4, two-way coupling)
+// ---------------------------------------------------------------------------------------------
+//
+// Each foil's pitch axis crosses its strips at the pivot x; a strip at ship-frame (x_p, y, z_p)
+// moves vertically by h = heave + y roll - (x_p - xG) pitch (`dof::vertical_displacement`),
+// i.e. along the mode vector phi = (0, 1, y, -(x_p - xG)). The water's force on the foil acts on
+// the ship by virtual work: heave F_z, roll sum y F_z, pitch -(x_p - xG) F_z - M_p + (z_p - zG) T
+// (M_p the pivot moment in the sense of the nose-up chord angle theta = theta_rel - pitch, T
+// the thrust at depth z_p). The foil's normal added mass sum m_s phi phi^T joins M + A_inf on
+// the left-hand side; the rest of the acceleration dependence (the wetted fraction and cos theta
+// of the added-mass term, the pitch-rate and pitch-acceleration terms, the active rule's rate)
+// is resolved by a fixed-point iteration on the accelerations at each evaluation, which converges
+// at the ratio of those small terms to the ship's inertia.
+
+/// Pitch of a foil relative to the hull (nose up positive, the foil's theta_rel).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FoilPitch {
+    /// A fixed angle to the hull (rad).
+    Fixed { angle_rad: f64 },
+    /// Active rule theta_rel = w atan((hd - v_w)/U) at the pivot (core seed eq. 2 with the
+    /// inflow of eqs. 10, 13: hd the pivot's vertical velocity, v_w the wave's vertical orbital
+    /// velocity there), relative to the hull as in the seed's eqs. 13, 19, 20 and
+    /// `foil_linear::PitchReference::Hull`: the absolute angle is theta_rel - ship pitch.
+    /// w in [0, 1] (0 fixed, 1 feathering).
+    Active { w: f64 },
+}
+
+/// A foil attached to the ship.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShipFoil {
+    pub foil: crate::foil::Foil,
+    /// Root pivot (pitch axis on the root chord) in the ship frame (m).
+    pub pivot_m: [f64; 3],
+    pub pitch: FoilPitch,
+    /// Include the chord rotation terms: the pitch rate in the 3/4-chord downwash and the
+    /// non-circulatory pitch-rate and pitch-acceleration terms (from the ship's pitch and the
+    /// active rule). The seed's linear theory (and `foil_linear`) neglects them.
+    pub rotation_terms: bool,
+}
+
+impl ShipFoil {
+    /// A foil with the rotation terms included.
+    pub fn new(foil: crate::foil::Foil, pivot_m: [f64; 3], pitch: FoilPitch) -> Self {
+        Self {
+            foil,
+            pivot_m,
+            pitch,
+            rotation_terms: true,
+        }
+    }
+}
+
+/// Outputs of one attached foil at the current instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ShipFoilOutput {
+    /// Force along +x (N), positive forward (a surge force, not in the four dofs).
+    pub thrust_n: f64,
+    /// Circulatory lift normal to the effective inflow (N).
+    pub lift_n: f64,
+    /// Vertical force of the water on the foil (N, up), added mass included.
+    pub vertical_force_n: f64,
+    /// Span-weighted mean effective angle of attack (rad).
+    pub angle_of_attack_rad: f64,
+    /// Foil pitch relative to the hull and absolute (rad, nose up).
+    pub pitch_relative_rad: f64,
+    pub pitch_absolute_rad: f64,
+    /// Rate of the relative pitch (rad/s).
+    pub pitch_relative_rate_rad_s: f64,
+    /// Vertical displacement of the root pivot (m, up).
+    pub pivot_vertical_motion_m: f64,
+    /// Water's moment on the foil about its pitch axis (N m, nose up positive); the actuator
+    /// torque that holds the prescribed pitch is its opposite.
+    pub pivot_moment_nm: f64,
+    /// Power delivered by the actuator to the foil: -M_p d(theta_rel)/dt (W).
+    pub actuation_power_w: f64,
+    /// Power the ship's motion delivers to the foil: -Q . xd (W).
+    pub ship_power_w: f64,
+    /// Power the wave orbital flow delivers: sum over strips F_z w_w + T u_w (W).
+    pub wave_power_w: f64,
+    /// Generalised force on sway, heave, roll, pitch about G (N, N m).
+    pub generalized_force: [f64; 4],
+    /// Means since the last `reset_foil_averages` (or t = 0): thrust (N), actuation, ship and
+    /// wave power (W), from integrals carried in the state (cost independent of time).
+    pub mean_thrust_n: f64,
+    pub mean_actuation_power_w: f64,
+    pub mean_ship_power_w: f64,
+    pub mean_wave_power_w: f64,
+}
+
+/// Running integrals per foil: thrust impulse, actuation, ship and wave work.
+const FOIL_INTEGRALS: usize = 4;
+/// Fixed-point iterations on the accelerations: at most this many, stopping when the change
+/// is below `ACCELERATION_TOLERANCE` relative to the acceleration.
+const MAX_COUPLING_ITERATIONS: usize = 20;
+const ACCELERATION_TOLERANCE: f64 = 1e-12;
+
+#[derive(Debug, Clone, PartialEq)]
+struct AttachedFoil {
+    foil: ShipFoil,
+    /// Lever x_p - xG and z_p - zG (m).
+    x_rel_g: f64,
+    z_rel_g: f64,
+    /// Offset of the lag states, then of the integrals, in the state vector.
+    offset: usize,
+    n_lag: usize,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+struct FoilCoupling {
+    foils: Vec<AttachedFoil>,
+    /// (M + A_inf + sum m_s phi phi^T)^{-1}, and the foil part sum m_s phi phi^T.
+    inverse_mass: Matrix4<f64>,
+    foil_mass: Matrix4<f64>,
+    speed_m_s: f64,
+    /// One past the last state.
+    end: usize,
+}
+
+/// The coupled evaluation at one instant.
+struct CoupledSolution {
+    acceleration: [f64; 4],
+    foils: Vec<FoilEvaluation>,
+}
+
+struct FoilEvaluation {
+    output: crate::foil::FoilOutput,
+    pitch_relative: f64,
+    pitch_relative_rate: f64,
+    pitch_absolute: f64,
+    pivot_motion: f64,
+    generalized: [f64; 4],
+    thrust: f64,
+    actuation_power: f64,
+    ship_power: f64,
+    wave_power: f64,
+}
+
+/// Wave at the strips and at the pivot of one foil.
+struct FoilWaves {
+    strips: Vec<crate::foil::StripWave>,
+    pivot_vertical_velocity: f64,
+    pivot_vertical_acceleration: f64,
+}
+
+impl FoilCoupling {
+    fn new(
+        def: &ShipDefinition,
+        mass: &Matrix4<f64>,
+        foils: Vec<ShipFoil>,
+        first_offset: usize,
+    ) -> Result<Self> {
+        let (xg, zg) = (def.hull.mass.xg_m, def.hull.mass.zg_m);
+        let u = def.speed_m_s;
+        let mut foil_mass = Matrix4::zeros();
+        let mut attached = Vec::with_capacity(foils.len());
+        let mut offset = first_offset;
+        for (i, f) in foils.into_iter().enumerate() {
+            validate_ship_foil(&f, def, i + 1)?;
+            let am = f.foil.added_mass();
+            let yp = f.pivot_m[1];
+            // sum m_s phi phi^T with phi = (0, 1, y_p + s, -(x_p - xG)).
+            let x = f.pivot_m[0] - xg;
+            let m0 = am.normal_kg;
+            let m1 = yp * m0 + am.normal_span_moment_kg_m;
+            let m2 = yp * yp * m0
+                + 2.0 * yp * am.normal_span_moment_kg_m
+                + am.normal_span_inertia_kg_m2;
+            let (h, r, p) = (HEAVE4, ROLL4, PITCH4);
+            foil_mass[(h, h)] += m0;
+            foil_mass[(h, r)] += m1;
+            foil_mass[(r, h)] += m1;
+            foil_mass[(r, r)] += m2;
+            foil_mass[(h, p)] -= x * m0;
+            foil_mass[(p, h)] -= x * m0;
+            foil_mass[(r, p)] -= x * m1;
+            foil_mass[(p, r)] -= x * m1;
+            foil_mass[(p, p)] += x * x * m0;
+            let n_lag = f.foil.n_states();
+            attached.push(AttachedFoil {
+                x_rel_g: x,
+                z_rel_g: f.pivot_m[2] - zg,
+                offset,
+                n_lag,
+                foil: f,
+            });
+            offset += n_lag + FOIL_INTEGRALS;
+        }
+        let inverse_mass = (mass + foil_mass)
+            .try_inverse()
+            .ok_or_else(|| ModelError::Numerical {
+                what: "ship mass matrix with foils".into(),
+                reason: "M + A_inf + foil added mass is singular".into(),
+            })?;
+        Ok(Self {
+            foils: attached,
+            inverse_mass,
+            foil_mass,
+            speed_m_s: u,
+            end: offset,
+        })
+    }
+
+    /// Lag states at rest and zero integrals.
+    fn reset_states(&self, state: &mut [f64]) {
+        for f in &self.foils {
+            let init = f.foil.foil.initial_state();
+            state[f.offset..f.offset + f.n_lag].copy_from_slice(&init);
+            state[f.offset + f.n_lag..f.offset + f.n_lag + FOIL_INTEGRALS].fill(0.0);
+        }
+    }
+
+    fn write_state_derivatives(&self, solved: &CoupledSolution, dydt: &mut [f64]) {
+        for (f, e) in self.foils.iter().zip(&solved.foils) {
+            let lag = &mut dydt[f.offset..f.offset + f.n_lag];
+            if e.output.state_derivative.len() == lag.len() {
+                lag.copy_from_slice(&e.output.state_derivative);
+            } else {
+                lag.fill(f64::NAN);
+            }
+            let k = f.offset + f.n_lag;
+            dydt[k] = e.thrust;
+            dydt[k + 1] = e.actuation_power;
+            dydt[k + 2] = e.ship_power;
+            dydt[k + 3] = e.wave_power;
+        }
+    }
+}
+
+fn validate_ship_foil(f: &ShipFoil, def: &ShipDefinition, number: usize) -> Result<()> {
+    let name = |what: &str| format!("foil[{number}].{what}");
+    for (v, axis) in f.pivot_m.iter().zip(["x", "y", "z"]) {
+        crate::error::finite(&name(&format!("pivot.{axis}")), *v)?;
+    }
+    if f.foil.geometry.planform.arrangement != crate::foil::Arrangement::Horizontal {
+        return Err(ModelError::InvalidInput {
+            name: name("arrangement"),
+            reason: "vertical foils on the time-domain ship are not yet supported".into(),
+        });
+    }
+    let rho = f.foil.options.density_kg_m3;
+    if (rho - def.water.density_kg_m3).abs() > 1e-9 * def.water.density_kg_m3 {
+        return Err(crate::error::invalid(
+            &name("density"),
+            rho,
+            &format!("the ship's water has {} kg/m^3", def.water.density_kg_m3),
+        ));
+    }
+    match f.pitch {
+        FoilPitch::Fixed { angle_rad } => {
+            crate::error::in_range(&name("pitchAngle"), angle_rad, -0.5, 0.5)?;
+        }
+        FoilPitch::Active { w } => {
+            crate::error::in_range(&name("w"), w, 0.0, 1.0)?;
+            if !(def.speed_m_s > 0.0) {
+                return Err(crate::error::invalid(
+                    "ship.speed",
+                    def.speed_m_s,
+                    "the active pitch rule needs forward speed > 0",
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+impl AttachedFoil {
+    /// Wave kinematics at the strips' pitch-axis points and at the pivot (mean positions in
+    /// the ship frame, linear), with the submergence below the instantaneous surface.
+    fn waves(&self, waves: &WaveField, t: f64, y: &[f64]) -> FoilWaves {
+        let [xp, yp, zp] = self.foil.pivot_m;
+        let strips = self
+            .foil
+            .foil
+            .geometry
+            .strips
+            .iter()
+            .map(|s| {
+                let ys = yp + s.span_coordinate_m;
+                let k = waves.kinematics(xp, ys, zp, t);
+                let z_now =
+                    zp + crate::dof::vertical_displacement(y[1], y[2], y[3], self.x_rel_g, ys);
+                crate::foil::StripWave {
+                    velocity_x_m_s: k.velocity_m_s[0],
+                    velocity_n_m_s: k.velocity_m_s[2],
+                    acceleration_n_m_s2: k.acceleration_m_s2[2],
+                    submergence_m: k.elevation_m - z_now,
+                }
+            })
+            .collect();
+        let k = waves.kinematics(xp, yp, zp, t);
+        FoilWaves {
+            strips,
+            pivot_vertical_velocity: k.velocity_m_s[2],
+            pivot_vertical_acceleration: k.acceleration_m_s2[2],
+        }
+    }
+
+    /// The foil's forces for ship state (x, xd) = y[..8] and accelerations `xdd`.
+    fn evaluate(
+        &self,
+        u: f64,
+        y: &[f64],
+        xdd: &[f64; 4],
+        waves: &FoilWaves,
+    ) -> Result<FoilEvaluation> {
+        let (x, xd) = (&y[..4], &y[4..8]);
+        let [_, yp, _] = self.foil.pivot_m;
+        let lever = self.x_rel_g;
+        let h = crate::dof::vertical_displacement(x[1], x[2], x[3], lever, yp);
+        let hd = crate::dof::vertical_displacement(xd[1], xd[2], xd[3], lever, yp);
+        let hdd = crate::dof::vertical_displacement(xdd[1], xdd[2], xdd[3], lever, yp);
+        let (theta_rel, theta_rel_rate) = match self.foil.pitch {
+            FoilPitch::Fixed { angle_rad } => (angle_rad, 0.0),
+            FoilPitch::Active { w } => {
+                // theta_rel = w atan(r), r = (hd - v_w)/U; its rate w r'/(1 + r^2).
+                let r = (hd - waves.pivot_vertical_velocity) / u;
+                let rd = (hdd - waves.pivot_vertical_acceleration) / u;
+                (w * r.atan(), w * rd / (1.0 + r * r))
+            }
+        };
+        let (rate, acceleration) = if self.foil.rotation_terms {
+            // The active rule's angular acceleration needs the ship's jerk: neglected.
+            (theta_rel_rate - xd[3], -xdd[3])
+        } else {
+            (0.0, 0.0)
+        };
+        let motion = crate::foil::PivotMotion {
+            speed_m_s: u,
+            normal_displacement_m: h,
+            normal_velocity_m_s: hd,
+            normal_acceleration_m_s2: hdd,
+            roll_rad: x[2],
+            roll_rate_rad_s: xd[2],
+            roll_acceleration_rad_s2: xdd[2],
+            pitch_rad: theta_rel - x[3],
+            pitch_rate_rad_s: rate,
+            pitch_acceleration_rad_s2: acceleration,
+        };
+        let foil = &self.foil.foil;
+        let input = crate::foil::FoilInput::rigid(&foil.geometry, &motion, &waves.strips)?;
+        let n = self.n_lag;
+        let out = foil.evaluate(&y[self.offset..self.offset + n], &input)?;
+        let fz = out.normal_force_n;
+        let generalized = [
+            0.0,
+            fz,
+            yp * fz + out.normal_force_span_moment_nm,
+            -lever * fz - out.pivot_moment_nm + self.z_rel_g * out.thrust_n,
+        ];
+        let ship_power = -generalized.iter().zip(xd).map(|(q, v)| q * v).sum::<f64>();
+        let wave_power = out
+            .strips
+            .iter()
+            .zip(&waves.strips)
+            .map(|(s, w)| s.normal_force_n * w.velocity_n_m_s + s.thrust_n * w.velocity_x_m_s)
+            .sum();
+        Ok(FoilEvaluation {
+            pitch_relative: theta_rel,
+            pitch_relative_rate: theta_rel_rate,
+            pitch_absolute: theta_rel - x[3],
+            pivot_motion: h,
+            generalized,
+            thrust: out.thrust_n,
+            actuation_power: -out.pivot_moment_nm * theta_rel_rate,
+            ship_power,
+            wave_power,
+            output: out,
+        })
+    }
+}
+
+impl Dynamics<'_> {
+    /// Accelerations and foil forces at (t, y): (M + A_inf + M_f) xdd = F(x, xd) + Q(xdd) +
+    /// M_f xdd solved by fixed-point iteration from xdd = 0 (Q contains -M_f xdd to first order,
+    /// so the iteration only resolves the small remainder). A failed foil evaluation (non-finite
+    /// state) yields NaN, which `advance` reports.
+    fn coupled(&self, c: &FoilCoupling, t: f64, y: &[f64]) -> CoupledSolution {
+        let fe = self.excitation_force(t);
+        let mu = self.memory_force(t, y);
+        let l = self.linear;
+        let mut base = Vector4::zeros();
+        for i in 0..4 {
+            let mut r = fe[i] + self.external_force[i] - mu[i];
+            for j in 0..4 {
+                r -= l.damping[(i, j)] * y[4 + j] + l.stiffness[(i, j)] * y[j];
+            }
+            base[i] = r;
+        }
+        let waves: Vec<FoilWaves> = c
+            .foils
+            .iter()
+            .map(|f| f.waves(self.waves, t, y))
+            .collect();
+        let mut xdd = [0.0; 4];
+        let mut evaluations = Vec::new();
+        for _ in 0..MAX_COUPLING_ITERATIONS {
+            let mut rhs = base + c.foil_mass * Vector4::from(xdd);
+            evaluations.clear();
+            for (f, w) in c.foils.iter().zip(&waves) {
+                match f.evaluate(c.speed_m_s, y, &xdd, w) {
+                    Ok(e) => {
+                        rhs += Vector4::from(e.generalized);
+                        evaluations.push(e);
+                    }
+                    Err(_) => {
+                        return CoupledSolution {
+                            acceleration: [f64::NAN; 4],
+                            foils: Vec::new(),
+                        }
+                    }
+                }
+            }
+            let next = c.inverse_mass * rhs;
+            let change = (0..4).map(|i| (next[i] - xdd[i]).abs()).fold(0.0, f64::max);
+            let size = next.iter().map(|v| v.abs()).fold(0.0, f64::max);
+            xdd = [next[0], next[1], next[2], next[3]];
+            if !(change > ACCELERATION_TOLERANCE * size) {
+                break;
+            }
+        }
+        // Foil forces consistent with the final accelerations.
+        evaluations.clear();
+        for (f, w) in c.foils.iter().zip(&waves) {
+            match f.evaluate(c.speed_m_s, y, &xdd, w) {
+                Ok(e) => evaluations.push(e),
+                Err(_) => {
+                    return CoupledSolution {
+                        acceleration: [f64::NAN; 4],
+                        foils: Vec::new(),
+                    }
+                }
+            }
+        }
+        CoupledSolution {
+            acceleration: xdd,
+            foils: evaluations,
+        }
+    }
+}
+
+impl Ship {
+    /// Number of attached foils.
+    pub fn foil_count(&self) -> usize {
+        self.coupling.as_ref().map_or(0, |c| c.foils.len())
+    }
+
+    /// Outputs of every attached foil now (empty for a bare ship).
+    pub fn foil_outputs(&self) -> Result<Vec<ShipFoilOutput>> {
+        let Some(c) = &self.coupling else {
+            return Ok(Vec::new());
+        };
+        let solved = self.dynamics().coupled(c, self.time_s, &self.state);
+        if solved.foils.len() != c.foils.len() {
+            return Err(ModelError::Numerical {
+                what: "foil forces".into(),
+                reason: format!("foil evaluation failed at t = {} s", self.time_s),
+            });
+        }
+        let span = self.time_s - self.average_start_s;
+        let mean = |v: f64| if span > 0.0 { v / span } else { 0.0 };
+        Ok(c.foils
+            .iter()
+            .zip(&solved.foils)
+            .map(|(f, e)| {
+                let k = f.offset + f.n_lag;
+                let s = &self.state[k..k + FOIL_INTEGRALS];
+                ShipFoilOutput {
+                    thrust_n: e.thrust,
+                    lift_n: e.output.lift_n,
+                    vertical_force_n: e.output.normal_force_n,
+                    angle_of_attack_rad: e.output.angle_of_attack_rad,
+                    pitch_relative_rad: e.pitch_relative,
+                    pitch_absolute_rad: e.pitch_absolute,
+                    pitch_relative_rate_rad_s: e.pitch_relative_rate,
+                    pivot_vertical_motion_m: e.pivot_motion,
+                    pivot_moment_nm: e.output.pivot_moment_nm,
+                    actuation_power_w: e.actuation_power,
+                    ship_power_w: e.ship_power,
+                    wave_power_w: e.wave_power,
+                    generalized_force: e.generalized,
+                    mean_thrust_n: mean(s[0]),
+                    mean_actuation_power_w: mean(s[1]),
+                    mean_ship_power_w: mean(s[2]),
+                    mean_wave_power_w: mean(s[3]),
+                }
+            })
+            .collect())
+    }
+
+    /// Restarts the foils' running means from now (e.g. after the start-up transient).
+    pub fn reset_foil_averages(&mut self) {
+        if let Some(c) = &self.coupling {
+            for f in &c.foils {
+                let k = f.offset + f.n_lag;
+                self.state[k..k + FOIL_INTEGRALS].fill(0.0);
+            }
+            self.average_start_s = self.time_s;
+        }
     }
 }
