@@ -1008,9 +1008,8 @@ impl FoilCoupling {
             let x = f.pivot_m[0] - xg;
             let m0 = am.normal_kg;
             let m1 = yp * m0 + am.normal_span_moment_kg_m;
-            let m2 = yp * yp * m0
-                + 2.0 * yp * am.normal_span_moment_kg_m
-                + am.normal_span_inertia_kg_m2;
+            let m2 =
+                yp * yp * m0 + 2.0 * yp * am.normal_span_moment_kg_m + am.normal_span_inertia_kg_m2;
             let (h, r, p) = (HEAVE4, ROLL4, PITCH4);
             foil_mass[(h, h)] += m0;
             foil_mass[(h, r)] += m1;
@@ -1031,12 +1030,13 @@ impl FoilCoupling {
             });
             offset += n_lag + FOIL_INTEGRALS;
         }
-        let inverse_mass = (mass + foil_mass)
-            .try_inverse()
-            .ok_or_else(|| ModelError::Numerical {
-                what: "ship mass matrix with foils".into(),
-                reason: "M + A_inf + foil added mass is singular".into(),
-            })?;
+        let inverse_mass =
+            (mass + foil_mass)
+                .try_inverse()
+                .ok_or_else(|| ModelError::Numerical {
+                    what: "ship mass matrix with foils".into(),
+                    reason: "M + A_inf + foil added mass is singular".into(),
+                })?;
         Ok(Self {
             foils: attached,
             inverse_mass,
@@ -1232,11 +1232,7 @@ impl Dynamics<'_> {
             }
             base[i] = r;
         }
-        let waves: Vec<FoilWaves> = c
-            .foils
-            .iter()
-            .map(|f| f.waves(self.waves, t, y))
-            .collect();
+        let waves: Vec<FoilWaves> = c.foils.iter().map(|f| f.waves(self.waves, t, y)).collect();
         let mut xdd = [0.0; 4];
         let mut evaluations = Vec::new();
         for _ in 0..MAX_COUPLING_ITERATIONS {
