@@ -9,8 +9,9 @@
 //! value leaves the store unchanged and the error names the variable and the reason.
 
 use crate::instance::{Instance, Phase, Value};
+use foilhull_model::ship::ShipFoilOutput;
 use foilhull_model_description::{
-    variable, variables, Causality, Key, VarType, Variability, Variable,
+    variable, variables, Causality, FoilOut, Key, VarType, Variability, Variable,
 };
 
 /// The table index and entry of a value reference of a type.
@@ -111,6 +112,37 @@ pub fn set_value(
 #[derive(Debug, Default)]
 pub struct ReadCache {
     acceleration: Option<[f64; 4]>,
+    /// The enabled foils' outputs (one coupled evaluation per get call).
+    foils: Option<Vec<ShipFoilOutput>>,
+}
+
+/// An output of foil slot `slot` (0 when the slot is disabled).
+fn foil_output(
+    foils: &[ShipFoilOutput],
+    index: Option<usize>,
+    which: FoilOut,
+) -> Result<f64, String> {
+    let Some(i) = index else {
+        return Ok(0.0);
+    };
+    let f = foils
+        .get(i)
+        .ok_or_else(|| format!("foil output {i} missing ({} foils)", foils.len()))?;
+    Ok(match which {
+        FoilOut::Thrust => f.thrust_n,
+        FoilOut::Lift => f.lift_n,
+        FoilOut::VerticalForce => f.vertical_force_n,
+        // Horizontal foils only so far: no side force.
+        FoilOut::SideForce => 0.0,
+        FoilOut::RollMoment => f.generalized_force[2],
+        FoilOut::AngleOfAttack => f.angle_of_attack_rad,
+        FoilOut::PitchAngle => f.pitch_relative_rad,
+        FoilOut::VerticalMotion => f.pivot_vertical_motion_m,
+        FoilOut::PivotTorque => f.pivot_moment_nm,
+        FoilOut::ActuationPower => f.actuation_power_w,
+        FoilOut::MeanThrust => f.mean_thrust_n,
+        FoilOut::MeanActuationPower => f.mean_actuation_power_w,
+    })
 }
 
 /// The value of a variable now. Outputs and calculated parameters need the ship: in
@@ -148,6 +180,17 @@ pub fn get_value(
                 Key::Acceleration(i) if i < 4 => cache
                     .acceleration
                     .get_or_insert_with(|| ship.acceleration())[i],
+                Key::FoilOutput(slot, which) => {
+                    let index =
+                        *sim.built.foil_slots.get(slot).ok_or_else(|| {
+                            format!("{}: foil slot {slot} does not exist", var.name)
+                        })?;
+                    foil_output(foil_outputs(&mut cache.foils, ship)?, index, which)?
+                }
+                Key::FoilsTotalThrust => foil_outputs(&mut cache.foils, ship)?
+                    .iter()
+                    .map(|f| f.thrust_n)
+                    .sum(),
                 Key::WaveElevation => ship.wave_elevation(0.0, 0.0),
                 Key::ProbeElevation(i) => {
                     let (x, y) = inst.core.values.probe_position(i);
@@ -163,4 +206,15 @@ pub fn get_value(
             Ok(Value::Real(v))
         }
     }
+}
+
+/// The foils' outputs of this get call, evaluated once.
+fn foil_outputs<'a>(
+    cache: &'a mut Option<Vec<ShipFoilOutput>>,
+    ship: &foilhull_model::ship::Ship,
+) -> Result<&'a [ShipFoilOutput], String> {
+    if cache.is_none() {
+        *cache = Some(ship.foil_outputs().map_err(|e| e.to_string())?);
+    }
+    Ok(cache.as_deref().unwrap_or(&[]))
 }

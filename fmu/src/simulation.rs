@@ -14,14 +14,16 @@
 
 use crate::instance::{ParameterStore, Value};
 use foilhull_model::dof::SHIP_DOFS;
+use foilhull_model::foil::{Arrangement, Foil, FoilOptions, Planform};
 use foilhull_model::frequency_domain::natural_frequency;
 use foilhull_model::hull::Hull;
 use foilhull_model::radiation::fit_database;
 use foilhull_model::ship::{radiation_fit_options, Ship, ShipDefinition, TimeDomainOptions};
+use foilhull_model::ship::{FoilPitch, ShipFoil};
 use foilhull_model::strip::{hydro_database, StripOptions};
 use foilhull_model::water::Water;
 use foilhull_model::waves::{SeaState, Spectrum, WaveField};
-use foilhull_model_description::Key;
+use foilhull_model_description::{FoilParam, Key, FOIL_SLOTS};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -45,6 +47,8 @@ pub struct Built {
     pub calculated: Calculated,
     /// The ship at rest at ship time 0.
     pub initial_ship: Ship,
+    /// For each foil slot (`foil[1]`..), its index among the ship's foils if enabled.
+    pub foil_slots: [Option<usize>; FOIL_SLOTS],
 }
 
 /// A running simulation: the shared build and the ship that moves.
@@ -80,6 +84,73 @@ fn string(p: &ParameterStore, key: Key) -> String {
         Some(Value::String(v)) => v.clone(),
         _ => String::new(),
     }
+}
+
+fn boolean(p: &ParameterStore, key: Key) -> bool {
+    matches!(p.get_by_key(key), Some(Value::Boolean(true)))
+}
+
+/// The ship foil of slot `slot` (0-based; `foil[slot + 1]` in the FMU) from its parameters.
+/// Only horizontal foils with fixed or active pitch are supported by the ship so far.
+pub fn ship_foil(p: &ParameterStore, slot: usize) -> Result<ShipFoil, String> {
+    let n = slot + 1;
+    let r = |which| real(p, Key::FoilParameter(slot, which));
+    let arrangement = match integer(p, Key::FoilParameter(slot, FoilParam::Arrangement)) {
+        0 => Arrangement::Horizontal,
+        1 => {
+            return Err(format!(
+                "foil[{n}].arrangement = 1 (vertical) is not yet supported by the ship model \
+                 (disable foil[{n}] or make it horizontal)"
+            ))
+        }
+        a => return Err(format!("foil[{n}].arrangement = {a} is unknown (0 or 1)")),
+    };
+    let pitch = match integer(p, Key::FoilParameter(slot, FoilParam::PitchMode)) {
+        0 => FoilPitch::Fixed { angle_rad: 0.0 },
+        1 => FoilPitch::Active { w: r(FoilParam::W) },
+        m @ (2 | 3) => {
+            let what = if m == 2 {
+                "torsion spring"
+            } else {
+                "pitch command"
+            };
+            return Err(format!(
+                "foil[{n}].pitchMode = {m} ({what}) is not yet supported (use 0 fixed or 1 active)"
+            ));
+        }
+        m => return Err(format!("foil[{n}].pitchMode = {m} is unknown (0..3)")),
+    };
+    let planform = Planform {
+        arrangement,
+        span_m: r(FoilParam::Span),
+        chord_root_m: r(FoilParam::ChordRoot),
+        chord_tip_m: r(FoilParam::ChordTip),
+        sweep_rad: r(FoilParam::Sweep),
+        pivot_fraction: r(FoilParam::Pivot),
+        ..Planform::seed_horizontal()
+    };
+    let options = FoilOptions {
+        chi: r(FoilParam::Chi),
+        ..FoilOptions::default()
+    };
+    let foil = Foil::naca0012(planform, options).map_err(|e| format!("foil[{n}]: {e}"))?;
+    let pivot_m = [r(FoilParam::X), r(FoilParam::Y), r(FoilParam::Z)];
+    Ok(ShipFoil::new(foil, pivot_m, pitch))
+}
+
+/// The enabled foils and, per slot, the index of its foil among them.
+pub fn ship_foils(
+    p: &ParameterStore,
+) -> Result<(Vec<ShipFoil>, [Option<usize>; FOIL_SLOTS]), String> {
+    let mut foils = Vec::new();
+    let mut slots = [None; FOIL_SLOTS];
+    for (slot, index) in slots.iter_mut().enumerate() {
+        if boolean(p, Key::FoilParameter(slot, FoilParam::Enabled)) {
+            *index = Some(foils.len());
+            foils.push(ship_foil(p, slot)?);
+        }
+    }
+    Ok((foils, slots))
 }
 
 /// The hull of a preset name.
@@ -203,7 +274,9 @@ pub fn build(parameters: &ParameterStore, resources: Option<&Path>) -> Result<Bu
         solver_step_s: real(parameters, Key::SolverStep),
         ..TimeDomainOptions::default()
     };
-    let initial_ship = Ship::new(&def, &radiation, waves, options).map_err(|e| e.to_string())?;
+    let (foils, foil_slots) = ship_foils(parameters)?;
+    let initial_ship =
+        Ship::with_foils(&def, &radiation, waves, options, foils).map_err(|e| e.to_string())?;
     Ok(Built {
         parameters: parameters.clone(),
         calculated: Calculated {
@@ -214,6 +287,7 @@ pub fn build(parameters: &ParameterStore, resources: Option<&Path>) -> Result<Bu
             natural_period_s,
         },
         initial_ship,
+        foil_slots,
     })
 }
 

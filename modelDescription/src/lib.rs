@@ -21,8 +21,9 @@ pub use guid::{fnv1a_128, fnv1a_128_of, guid, guid_of, uuid_text, SOURCE_FINGERP
 pub use html::documentation_html;
 pub use osp::{osp_model_description_xml, OSP_NAMESPACE};
 pub use table::{
-    unit_definition, units, variable, variables, BaseUnitExponents, Causality, DisplayUnit,
-    Initial, Key, Start, UnitDefinition, VarType, Variability, Variable,
+    foil_value_reference, unit_definition, units, variable, variables, BaseUnitExponents,
+    Causality, DisplayUnit, FoilOut, FoilParam, Initial, Key, Start, UnitDefinition, VarType,
+    Variability, Variable, FOILS_TOTAL_THRUST_VR, FOIL_SLOTS,
 };
 pub use xml::{
     model_description_xml, DEFAULT_START_TIME_S, DEFAULT_STEP_SIZE_S, DEFAULT_STOP_TIME_S,

@@ -1,6 +1,7 @@
 //! The variable table (DESIGN.md "Interface contract"). SI units; display units deg and kn.
 
 use std::f64::consts::PI;
+use std::sync::LazyLock;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum VarType {
@@ -81,6 +82,51 @@ pub enum Key {
     HullGM,
     HullGML,
     NaturalPeriod(usize),
+    // Foils 0..FOIL_SLOTS-1 (the FMU's foil[1]..foil[4])
+    FoilParameter(usize, FoilParam),
+    FoilPitchCommand(usize),
+    FoilOutput(usize, FoilOut),
+    FoilsTotalThrust,
+}
+
+/// Number of foil slots of the FMU (`foil[1]`..`foil[4]`).
+pub const FOIL_SLOTS: usize = 4;
+
+/// A parameter of one foil; its value reference is `1000 + 100 i + k` (i = 1..4, k the
+/// discriminant).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum FoilParam {
+    Enabled = 0,
+    Arrangement = 1,
+    X = 2,
+    Y = 3,
+    Z = 4,
+    Span = 5,
+    ChordRoot = 6,
+    ChordTip = 7,
+    Sweep = 8,
+    Pivot = 9,
+    PitchMode = 10,
+    W = 11,
+    SpringStiffness = 12,
+    Chi = 13,
+}
+
+/// An output of one foil; value reference `1000 + 100 i + 50 + k`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum FoilOut {
+    Thrust = 0,
+    Lift = 1,
+    VerticalForce = 2,
+    SideForce = 3,
+    RollMoment = 4,
+    AngleOfAttack = 5,
+    PitchAngle = 6,
+    VerticalMotion = 7,
+    PivotTorque = 8,
+    ActuationPower = 9,
+    MeanThrust = 10,
+    MeanActuationPower = 11,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -281,16 +327,178 @@ static VARIABLES: &[Variable] = &[
     calculated("hull.naturalPeriod.pitch", 312, Key::NaturalPeriod(3), "s", "Undamped pitch natural period at speed, with added mass"),
 ];
 
-/// Every variable, in value-reference order within each group.
+/// Every variable, in value-reference order within each group (the ship's, then the foils').
 pub fn variables() -> &'static [Variable] {
-    VARIABLES
+    static ALL: LazyLock<Vec<Variable>> = LazyLock::new(|| {
+        let mut all = VARIABLES.to_vec();
+        all.extend(foil_variables());
+        // Grouped like the static part: parameters, inputs, outputs, calculated parameters
+        // (a stable sort keeps the ship's variables first within each group).
+        all.sort_by_key(|v| match v.causality {
+            Causality::Parameter => 0,
+            Causality::Input => 1,
+            Causality::Output => 2,
+            Causality::CalculatedParameter => 3,
+        });
+        all
+    });
+    &ALL
 }
 
 /// The variable of a value reference and type, if any.
 pub fn variable(value_reference: u32, var_type: VarType) -> Option<&'static Variable> {
-    VARIABLES
+    variables()
         .iter()
         .find(|v| v.value_reference == value_reference && v.var_type == var_type)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Foils (DESIGN.md "Interface contract": foil[1]..foil[4])
+// ---------------------------------------------------------------------------------------------
+
+/// Value reference of `foils.totalThrust`.
+pub const FOILS_TOTAL_THRUST_VR: u32 = 1000;
+
+/// Value reference of foil slot `slot` (0-based), entry `k` of its block.
+pub const fn foil_value_reference(slot: usize, k: u32) -> u32 {
+    1000 + 100 * (slot as u32 + 1) + k
+}
+
+/// Start values of one foil slot.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct FoilDefaults {
+    enabled: bool,
+    vertical: bool,
+    x: f64,
+    z: f64,
+    sweep_deg: f64,
+    pivot: f64,
+}
+
+/// foil[1] (and the disabled copies foil[3], foil[4]): the core seed's horizontal wing, 15 m
+/// forward of midship, root pivot 3.6 m below the calm waterline; foil[2]: the seed's vertical
+/// wing-keel (DESIGN.md), disabled.
+fn foil_defaults(slot: usize) -> FoilDefaults {
+    let wing = FoilDefaults {
+        enabled: slot == 0,
+        vertical: false,
+        x: 15.0,
+        z: -3.6,
+        sweep_deg: 9.4,
+        pivot: 0.25,
+    };
+    if slot == 1 {
+        FoilDefaults {
+            enabled: false,
+            vertical: true,
+            x: 0.0,
+            z: -2.8,
+            sweep_deg: 1.6,
+            pivot: 1.0 / 3.0,
+        }
+    } else {
+        wing
+    }
+}
+
+fn leak(s: String) -> &'static str {
+    // Built once (the table is a lazily initialised constant): the names live as long as the
+    // program, like the static ones.
+    Box::leak(s.into_boxed_str())
+}
+
+/// The foil block: foils.totalThrust, then per slot its parameters, input and outputs.
+fn foil_variables() -> Vec<Variable> {
+    let mut out = vec![real_out(
+        "foils.totalThrust",
+        FOILS_TOTAL_THRUST_VR,
+        Key::FoilsTotalThrust,
+        "N",
+        Some("kN"),
+        "Sum of the thrust of the enabled foils (positive forward)",
+    )];
+    for slot in 0..FOIL_SLOTS {
+        out.extend(foil_slot_variables(slot));
+    }
+    out
+}
+
+fn foil_slot_variables(slot: usize) -> Vec<Variable> {
+    let d = foil_defaults(slot);
+    let n = slot + 1;
+    let name = |field: &str| leak(format!("foil[{n}].{field}"));
+    let p = |field: &str, which: FoilParam, start: Start, unit, display, min, max, text: &str| {
+        param(
+            name(field),
+            foil_value_reference(slot, which as u32),
+            Key::FoilParameter(slot, which),
+            start,
+            unit,
+            display,
+            min,
+            max,
+            leak(format!("Foil {n}: {text}")),
+        )
+    };
+    let m = Some("m");
+    let mut v = vec![
+        p("enabled", FoilParam::Enabled, Start::Boolean(d.enabled), None, None, None, None, "attached to the ship"),
+        p("arrangement", FoilParam::Arrangement, Start::Integer(d.vertical as i32), None, None, Some(0.0), Some(1.0), "0 horizontal (span across, root chord on the plane of symmetry), 1 vertical (root at the top, span downwards; not yet supported when enabled)"),
+        p("x", FoilParam::X, Start::Real(d.x), m, None, Some(-1000.0), Some(1000.0), "pivot of the root chord, x in the ship frame (forward of midship)"),
+        p("y", FoilParam::Y, Start::Real(0.0), m, None, Some(-1000.0), Some(1000.0), "pivot of the root chord, y in the ship frame (to port)"),
+        p("z", FoilParam::Z, Start::Real(d.z), m, None, Some(-1000.0), Some(0.0), "pivot of the root chord, z in the ship frame (up from the calm waterline: negative, submerged)"),
+        p("span", FoilParam::Span, Start::Real(6.0), m, None, Some(1e-3), Some(100.0), "full span (tip to tip for a horizontal foil, root to tip for a vertical one)"),
+        p("chordRoot", FoilParam::ChordRoot, Start::Real(1.0), m, None, Some(1e-3), Some(50.0), "root chord"),
+        p("chordTip", FoilParam::ChordTip, Start::Real(0.5), m, None, Some(1e-3), Some(50.0), "tip chord"),
+        p("sweep", FoilParam::Sweep, Start::Real(d.sweep_deg.to_radians()), Some("rad"), DEG, Some(-PI / 3.0), Some(PI / 3.0), "leading-edge sweep, positive swept back"),
+        p("pivot", FoilParam::Pivot, Start::Real(d.pivot), Some("1"), None, Some(0.0), Some(1.0), "chord fraction of the pitch axis from the leading edge"),
+        p("pitchMode", FoilParam::PitchMode, Start::Integer(1), None, None, Some(0.0), Some(3.0), "pitch: 0 fixed (at 0 to the hull), 1 active theta = w atan((hd - v_wave)/U) (core seed eq. 2), 2 torsion spring and 3 pitch command (not yet supported)"),
+        p("w", FoilParam::W, Start::Real(0.5), Some("1"), None, Some(0.0), Some(1.0), "feathering parameter of the active pitch rule (0 fixed, 1 feathering)"),
+        p("springStiffness", FoilParam::SpringStiffness, Start::Real(0.0), Some("N.m/rad"), None, Some(0.0), None, "torsion spring stiffness (pitchMode 2 only, not yet supported)"),
+        p("chi", FoilParam::Chi, Start::Real(1.0), Some("1"), None, Some(1e-6), Some(2.0), "correction factor of the 3D factor AR/(AR + 2) chi (core seed eq. 14), in (0, 2]"),
+    ];
+    v.push(Variable {
+        name: name("pitchCommand"),
+        value_reference: foil_value_reference(slot, 20),
+        var_type: VarType::Real,
+        causality: Causality::Input,
+        variability: Variability::Continuous,
+        initial: None,
+        unit: Some("rad"),
+        display_unit: DEG,
+        start: Some(Start::Real(0.0)),
+        min: None,
+        max: None,
+        description: leak(format!(
+            "Foil {n}: commanded pitch relative to the hull, nose up (used only by pitchMode 3, not yet supported: accepted and ignored)"
+        )),
+        key: Key::FoilPitchCommand(slot),
+    });
+    let o = |field: &str, which: FoilOut, unit: &'static str, display, text: &str| {
+        real_out(
+            name(field),
+            foil_value_reference(slot, 50 + which as u32),
+            Key::FoilOutput(slot, which),
+            unit,
+            display,
+            leak(format!("Foil {n}: {text} (0 when disabled)")),
+        )
+    };
+    v.extend([
+        o("thrust", FoilOut::Thrust, "N", Some("kN"), "force along +x, positive forward"),
+        o("lift", FoilOut::Lift, "N", Some("kN"), "circulatory lift normal to the effective inflow"),
+        o("verticalForce", FoilOut::VerticalForce, "N", Some("kN"), "vertical force of the water on the foil (up), added mass included"),
+        o("sideForce", FoilOut::SideForce, "N", Some("kN"), "side force (to port); 0 for a horizontal foil"),
+        o("rollMoment", FoilOut::RollMoment, "N.m", Some("kN.m"), "roll moment of the foil's force about G (starboard down)"),
+        o("angleOfAttack", FoilOut::AngleOfAttack, "rad", DEG, "span-weighted mean effective angle of attack"),
+        o("pitchAngle", FoilOut::PitchAngle, "rad", DEG, "pitch relative to the hull, nose up"),
+        o("verticalMotion", FoilOut::VerticalMotion, "m", None, "vertical displacement of the root pivot (up)"),
+        o("pivotTorque", FoilOut::PivotTorque, "N.m", Some("kN.m"), "water's moment on the foil about its pitch axis, nose up (the actuator holds its opposite)"),
+        o("actuationPower", FoilOut::ActuationPower, "W", Some("kW"), "power the actuator delivers to the foil"),
+        o("meanThrust", FoilOut::MeanThrust, "N", Some("kN"), "running mean of the thrust since the start"),
+        o("meanActuationPower", FoilOut::MeanActuationPower, "W", Some("kW"), "running mean of the actuation power since the start"),
+    ]);
+    v
 }
 
 /// SI base-unit exponents of a unit (FMI 2.0 `BaseUnit`; factor 1, offset 0 throughout).
@@ -381,6 +589,8 @@ static UNITS: &[UnitDefinition] = &[
         &[display("deg/s2", DEG_PER_RAD)],
     ),
     unit("kg/m3", exponents(1, -3, 0, 0), &[]),
+    unit("W", exponents(1, 2, -3, 0), &[display("kW", 1e-3)]),
+    unit("N.m/rad", exponents(1, 2, -2, -1), &[]),
     unit("m3", exponents(0, 3, 0, 0), &[]),
 ];
 

@@ -396,7 +396,20 @@ fn is_input(v: &Variable) -> bool {
 /// Whether an output is evaluated from the current inputs (direct feedthrough) rather than
 /// from the integrator state or time only.
 fn has_direct_feedthrough(v: &Variable) -> bool {
-    matches!(v.key, crate::table::Key::Acceleration(_))
+    use crate::table::{FoilOut, Key};
+    // The foils' forces include their added mass (the ship's accelerations); their pitch,
+    // pivot motion and running means follow from the state only.
+    match v.key {
+        Key::Acceleration(_) | Key::FoilsTotalThrust => true,
+        Key::FoilOutput(_, which) => !matches!(
+            which,
+            FoilOut::PitchAngle
+                | FoilOut::VerticalMotion
+                | FoilOut::MeanThrust
+                | FoilOut::MeanActuationPower
+        ),
+        _ => false,
+    }
 }
 
 fn is_initial_unknown(v: &Variable) -> bool {
@@ -413,7 +426,11 @@ fn index_list(indices: &[usize]) -> String {
 }
 
 fn model_structure() -> ModelStructure {
-    let inputs = index_list(&indices(is_input));
+    // The pitch commands are not used yet (pitchMode 3 is not supported): only the external
+    // force and moments feed through.
+    let inputs = index_list(&indices(|v| {
+        is_input(v) && matches!(v.key, crate::table::Key::ExternalForce(_))
+    }));
     let outputs = variables()
         .iter()
         .enumerate()

@@ -210,7 +210,7 @@ fn unit_definitions_have_correct_base_exponents_and_display_factors() {
             let si_per_display = match du_name {
                 "deg" | "deg/s" | "deg/s2" => (4.0 * 1f64.atan()) / 180.0,
                 "kn" => 0.514_444_444_444_444_4, // 1852 m / 3600 s
-                "kN" | "kN.m" => 1000.0,
+                "kN" | "kN.m" | "kW" => 1000.0,
                 "t" => 1000.0,
                 other => panic!("unexpected display unit {other}"),
             };
@@ -481,8 +481,9 @@ fn model_structure_lists_exactly_the_outputs_and_initial_unknowns() {
         indices(&root, "Derivatives").is_empty(),
         "CS only: no derivatives"
     );
-    assert_eq!(expected_outputs.len(), 16);
-    assert_eq!(expected_initial.len(), 16 + 7);
+    // 16 ship outputs, foils.totalThrust and 12 outputs per foil slot; 7 calculated parameters.
+    assert_eq!(expected_outputs.len(), 16 + 1 + 4 * 12);
+    assert_eq!(expected_initial.len(), 16 + 1 + 4 * 12 + 7);
     // Output dependencies may only name inputs (no states in CS), in increasing order.
     for (index, deps) in outputs {
         let deps = deps.expect("explicit dependencies on every output");
@@ -500,8 +501,28 @@ fn model_structure_lists_exactly_the_outputs_and_initial_unknowns() {
         }
         let name = attr(index, "name").unwrap();
         // direct feedthrough: the accelerations are M^-1 (F_ext + ...) now; states and the
-        // wave elevation do not see an input before the next step
-        let expected = if name.ends_with("Acceleration") { 4 } else { 0 };
+        // wave elevation do not see an input before the next step. The foils' forces include
+        // their added mass (so the accelerations); their pitch, pivot motion and running means
+        // are states. The pitch commands are unused so far (pitchMode 3 not supported).
+        let foil_force = name == "foils.totalThrust"
+            || (name.starts_with("foil[")
+                && [
+                    ".thrust",
+                    ".lift",
+                    ".verticalForce",
+                    ".sideForce",
+                    ".rollMoment",
+                    ".angleOfAttack",
+                    ".pivotTorque",
+                    ".actuationPower",
+                ]
+                .iter()
+                .any(|f| name.ends_with(f)));
+        let expected = if name.ends_with("Acceleration") || foil_force {
+            4
+        } else {
+            0
+        };
         assert_eq!(list.len(), expected, "{name}: {deps}");
     }
 }

@@ -178,6 +178,17 @@ impl Fmu {
         unsafe { fmi2SetInteger(self.c, &r, 1, &v) }
     }
 
+    pub fn set_boolean(&self, name: &str, v: bool) -> c_int {
+        let r = vr(name);
+        let b = v as fmi2Boolean;
+        unsafe { fmi2SetBoolean(self.c, &r, 1, &b) }
+    }
+
+    /// The bare ship: detaches the default foil[1] (the only foil enabled by default).
+    pub fn no_foils(&self) {
+        assert_eq!(self.set_boolean("foil[1].enabled", false), fmi2OK);
+    }
+
     pub fn set_string(&self, name: &str, v: &str) -> c_int {
         let r = vr(name);
         let s = cstr(v);
