@@ -108,6 +108,66 @@ fn show(x: Option<f64>, scale: f64, digits: usize) -> String {
         .unwrap_or_else(|| "?".into())
 }
 
+/// Calm-water resistance of the seed ship at 10.6 kn (DESIGN.md, seed Table 1): 1504 kp.
+const SEED_RESISTANCE_N: f64 = 1504.0 * 9.80665;
+
+fn mean(x: &[f64]) -> f64 {
+    if x.is_empty() {
+        f64::NAN
+    } else {
+        x.iter().sum::<f64>() / x.len() as f64
+    }
+}
+
+/// The foils' results over the statistics window: mean thrust (kN and as a share of the
+/// seed's calm-water resistance), rms and peak angle of attack, mean actuation power and the
+/// pivot's vertical motion, for every foil slot that produced thrust.
+fn print_foil_summary(t: &Trajectory, from: usize) {
+    let deg = 180.0 / std::f64::consts::PI;
+    let window = |name: &str| t.column(name).map(|c| &c[from.min(c.len())..]);
+    let mut any = false;
+    for i in 1..=4 {
+        let col = |f: &str| window(&format!("foil[{i}].{f}"));
+        let Some(thrust) = col("thrust") else {
+            continue;
+        };
+        if thrust.iter().all(|&x| x == 0.0) {
+            continue; // disabled
+        }
+        if !any {
+            println!(
+                "  foils over the same window (seed calm-water resistance {:.2} kN = 1504 kp at 10.6 kn):",
+                SEED_RESISTANCE_N / 1e3
+            );
+            any = true;
+        }
+        let mean_thrust = mean(thrust);
+        let aoa = col("angleOfAttack").map(SignalStats::of);
+        let power = col("actuationPower").map(mean);
+        let motion = col("verticalMotion").map(SignalStats::of);
+        println!(
+            "    foil[{i}]: mean thrust {:.2} kN ({:.1} % of the resistance), angle of attack rms {} deg, peak {} deg, mean actuation power {} kW, pivot vertical motion rms {} m",
+            mean_thrust / 1e3,
+            100.0 * mean_thrust / SEED_RESISTANCE_N,
+            show(aoa.map(|s| s.rms), deg, 2),
+            show(aoa.map(|s| s.max_abs), deg, 2),
+            show(power, 1e-3, 2),
+            show(motion.map(|s| s.rms), 1.0, 3),
+        );
+    }
+    match window("foils.totalThrust") {
+        Some(total) if any => {
+            let m = mean(total);
+            println!(
+                "    all foils: mean thrust {:.2} kN ({:.1} % of the calm-water resistance)",
+                m / 1e3,
+                100.0 * m / SEED_RESISTANCE_N
+            );
+        }
+        _ => println!("  foils: none enabled"),
+    }
+}
+
 fn print_summary(md: &ModelDescription, t: &Trajectory) {
     let deg = 180.0 / std::f64::consts::PI;
     let kn = 3600.0 / 1852.0;
@@ -192,6 +252,7 @@ fn print_summary(md: &ModelDescription, t: &Trajectory) {
             "    wave elevation 4 sigma {measured:.2} m against Hs {hs:.2} m (one finite record)"
         );
     }
+    print_foil_summary(t, from);
     let simulated = t.time.last().copied().unwrap_or(0.0);
     let wall = t.step_wall.as_secs_f64();
     println!(

@@ -37,6 +37,15 @@ def test_simulate_fmu_cosimulation_600_s_has_finite_outputs(fmu, md):
     # The default sea is irregular, Hs 5 m: the ship moves and the sea is there.
     assert np.std(result["ship.heave"]) > 0.0
     assert np.std(result["wave.elevation"]) > 0.0
+    # The default foil[1] (the seed's wing, active pitch w = 0.5) propels the ship in this
+    # sea: positive mean thrust after the start-up ramp and as the FMU's running mean; the
+    # disabled slots stay at 0 and the total is foil[1]'s thrust.
+    after_ramp = result["time"] >= 100.0
+    assert np.mean(result["foil[1].thrust"][after_ramp]) > 0.0
+    assert result["foil[1].meanThrust"][-1] > 0.0
+    assert np.array_equal(result["foils.totalThrust"], result["foil[1].thrust"])
+    for i in (2, 3, 4):
+        assert not np.any(result[f"foil[{i}].thrust"]), i
 
 
 def test_wrong_guid_is_refused(new_slave):
@@ -98,9 +107,11 @@ def test_tunable_parameters_and_inputs_can_be_set_after_initialisation(new_slave
 
 
 def heave_under_force(new_slave, var, force_n, t_force=10.0, t_end=120.0):
-    """Calm water; the external heave force is set in StepComplete at t_force."""
+    """Calm water, the bare ship (foil[1] detached: the foil is nonlinear); the external heave
+    force is set in StepComplete at t_force."""
     s = new_slave()
     s.setInteger([var["wave.kind"].valueReference], [0])
+    s.setBoolean([var["foil[1].enabled"].valueReference], [False])
     s.init()
     vr_heave = var["ship.heave"].valueReference
     n_before = round(t_force / H)
@@ -275,6 +286,14 @@ def test_step_sizes_from_1e_6_to_10_s_agree_with_a_fine_reference(new_slave, md)
     ref_rows = run_steps(ref, vrs, 0.0, h_ref, round(t_end / h_ref))
     # Per-output scale: the largest value of the reference (floor for outputs that stay ~0).
     scale = [max(1e-9, max(abs(r[j]) for r in ref_rows)) for j in range(len(vrs))]
+    # A foil's roll moment is sum y F_z over its strips: in head seas the symmetric wing's
+    # terms cancel to round-off of the vertical force (|x| ~ 1e-15 N m), so its scale is the
+    # foil's vertical force times 1 m (the size of a moment that force could make).
+    names = [v.name for v in outs]
+    for j, name in enumerate(names):
+        if name.startswith("foil[") and name.endswith(".rollMoment"):
+            force = names.index(name.replace(".rollMoment", ".verticalForce"))
+            scale[j] = max(scale[j], scale[force] * 1.0)
     # (h, simulated time): the smallest steps run a short window, compared at its end.
     for h, t in [(1e-6, 0.01), (1e-5, 0.1), (1e-4, 1.0), (0.006, t_end), (0.05, t_end),
                  (0.3, t_end), (1.5, t_end), (10.0, t_end)]:

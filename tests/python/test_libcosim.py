@@ -52,6 +52,9 @@ def test_libcosim_fixed_step_3600_s_has_finite_outputs(fmu, md):
     values = cosim_run(fmu, md, 3600.0)
     assert len(values) == len(real_outputs(md))
     assert all(math.isfinite(x) for x in values), values
+    # The default foil[1] gives a positive running mean thrust over the hour.
+    names = [v.name for v in real_outputs(md)]
+    assert values[names.index("foil[1].meanThrust")] > 0.0
 
 
 def test_libcosim_outputs_equal_fmpy_for_the_same_inputs(fmu, md, var, new_slave):
