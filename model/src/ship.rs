@@ -354,7 +354,7 @@ impl Ship {
         let coupling = if foils.is_empty() {
             None
         } else {
-            Some(FoilCoupling::new(def, &mass, foils, offset)?)
+            Some(FoilCoupling::new(def, &mass, foils, offset, &waves)?)
         };
         let mut state = vec![0.0; offset];
         if let Some(c) = &coupling {
@@ -955,6 +955,9 @@ struct AttachedFoil {
     /// Offset of the lag states, then of the integrals, in the state vector.
     offset: usize,
     n_lag: usize,
+    /// Wave probes at the strips' pitch-axis points and at the pivot (mean positions).
+    strip_probes: Vec<crate::waves::WaveProbe>,
+    pivot_probe: crate::waves::WaveProbe,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -1000,6 +1003,7 @@ impl FoilCoupling {
         mass: &Matrix4<f64>,
         foils: Vec<ShipFoil>,
         first_offset: usize,
+        waves: &WaveField,
     ) -> Result<Self> {
         let (xg, zg) = (def.hull.mass.xg_m, def.hull.mass.zg_m);
         let u = def.speed_m_s;
@@ -1027,7 +1031,18 @@ impl FoilCoupling {
             foil_mass[(p, r)] -= x * m1;
             foil_mass[(p, p)] += x * x * m0;
             let n_lag = f.foil.n_states();
+            let [xp, yp_probe, zp] = f.pivot_m;
+            let strip_probes = f
+                .foil
+                .geometry
+                .strips
+                .iter()
+                .map(|st| waves.probe(xp, yp_probe + st.span_coordinate_m, zp))
+                .collect();
+            let pivot_probe = waves.probe(xp, yp_probe, zp);
             attached.push(AttachedFoil {
+                strip_probes,
+                pivot_probe,
                 x_rel_g: x,
                 z_rel_g: f.pivot_m[2] - zg,
                 offset,
@@ -1118,17 +1133,18 @@ fn validate_ship_foil(f: &ShipFoil, def: &ShipDefinition, number: usize) -> Resu
 impl AttachedFoil {
     /// Wave kinematics at the strips' pitch-axis points and at the pivot (mean positions in
     /// the ship frame, linear), with the submergence below the instantaneous surface.
-    fn waves(&self, waves: &WaveField, t: f64, y: &[f64]) -> FoilWaves {
-        let [xp, yp, zp] = self.foil.pivot_m;
+    fn waves(&self, waves: &WaveField, wt: &crate::waves::WaveTime, y: &[f64]) -> FoilWaves {
+        let [_, yp, zp] = self.foil.pivot_m;
         let strips = self
             .foil
             .foil
             .geometry
             .strips
             .iter()
-            .map(|s| {
+            .zip(&self.strip_probes)
+            .map(|(s, probe)| {
                 let ys = yp + s.span_coordinate_m;
-                let k = waves.kinematics(xp, ys, zp, t);
+                let k = waves.probe_kinematics(probe, wt);
                 let z_now =
                     zp + crate::dof::vertical_displacement(y[1], y[2], y[3], self.x_rel_g, ys);
                 crate::foil::StripWave {
@@ -1139,7 +1155,7 @@ impl AttachedFoil {
                 }
             })
             .collect();
-        let k = waves.kinematics(xp, yp, zp, t);
+        let k = waves.probe_kinematics(&self.pivot_probe, wt);
         FoilWaves {
             strips,
             pivot_vertical_velocity: k.velocity_m_s[2],
@@ -1238,7 +1254,14 @@ impl Dynamics<'_> {
             }
             base[i] = r;
         }
-        let waves: Vec<FoilWaves> = c.foils.iter().map(|f| f.waves(self.waves, t, y)).collect();
+        // One sin/cos per wave component for all strips of all foils (probes hold the spatial
+        // factors).
+        let wt = self.waves.wave_time(t);
+        let waves: Vec<FoilWaves> = c
+            .foils
+            .iter()
+            .map(|f| f.waves(self.waves, &wt, y))
+            .collect();
         let mut xdd = [0.0; 4];
         let mut evaluations = Vec::new();
         for _ in 0..MAX_COUPLING_ITERATIONS {
