@@ -16,7 +16,7 @@
 
 use crate::simulation::{self, Built, Simulation};
 use crate::{fmi2ComponentEnvironment, fmi2Status, Logger};
-use foilhull_model_description::{variables, Causality, Key, Start, Variability};
+use foilhull_model_description::{variables, Causality, Key, Start, Variability, LOG_CATEGORIES};
 use std::ffi::CString;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -84,12 +84,17 @@ impl ParameterStore {
         self.get(index)
     }
 
-    /// The external force and moments of the four input variables.
-    pub fn external_force(&self) -> [f64; 4] {
-        [0, 1, 2, 3].map(|i| match self.get_by_key(Key::ExternalForce(i)) {
+    /// The Real value of `key` (0 if it has none).
+    fn real(&self, key: Key) -> f64 {
+        match self.get_by_key(key) {
             Some(Value::Real(v)) => *v,
             _ => 0.0,
-        })
+        }
+    }
+
+    /// The external force and moments of the four input variables.
+    pub fn external_force(&self) -> [f64; 4] {
+        [0, 1, 2, 3].map(|i| self.real(Key::ExternalForce(i)))
     }
 
     /// Whether the fixed parameters (not the tunable ones, not the inputs) equal those of
@@ -105,19 +110,12 @@ impl ParameterStore {
 
     /// Position (x, y) in the ship frame of wave probe `i` (0-based).
     pub fn probe_position(&self, i: usize) -> (f64, f64) {
-        let real = |key| match self.get_by_key(key) {
-            Some(Value::Real(v)) => *v,
-            _ => 0.0,
-        };
-        (real(Key::ProbeX(i)), real(Key::ProbeY(i)))
+        (self.real(Key::ProbeX(i)), self.real(Key::ProbeY(i)))
     }
 
     /// The tunable viscous roll damping ratio.
     pub fn roll_damping_ratio(&self) -> f64 {
-        match self.get_by_key(Key::HullRollDampingRatio) {
-            Some(Value::Real(v)) => *v,
-            _ => 0.0,
-        }
+        self.real(Key::HullRollDampingRatio)
     }
 }
 
@@ -179,15 +177,9 @@ impl Status {
     }
 }
 
-/// The log categories of the modelDescription, in its order.
-pub const LOG_CATEGORIES: [&str; 6] = [
-    "logAll",
-    "logError",
-    "logWarning",
-    "logStatusDiscard",
-    "logStatusError",
-    "logEvents",
-];
+// The log categories (name, description) come from the model description's single list;
+// the `Category` discriminants index into it.
+const _: () = assert!(LOG_CATEGORIES.len() == 6);
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Category {
@@ -343,7 +335,7 @@ impl Instance {
             self.callbacks.environment,
             &self.name_c,
             status,
-            LOG_CATEGORIES[category as usize],
+            LOG_CATEGORIES[category as usize].0,
             message,
         );
     }
@@ -388,12 +380,15 @@ impl Instance {
         }
         let mut indices = Vec::new();
         for c in categories {
-            match LOG_CATEGORIES.iter().position(|k| k == c) {
+            match LOG_CATEGORIES.iter().position(|(k, _)| k == c) {
                 Some(i) => indices.push(i),
                 None => {
                     return self.reject(
                         "fmi2SetDebugLogging",
-                        &format!("unknown log category \"{c}\" (known: {LOG_CATEGORIES:?})"),
+                        &format!(
+                            "unknown log category \"{c}\" (known: {:?})",
+                            LOG_CATEGORIES.iter().map(|(k, _)| *k).collect::<Vec<_>>()
+                        ),
                     )
                 }
             }
