@@ -137,7 +137,7 @@ fn foil_output(
         FoilOut::RollMoment => f.generalized_force[2],
         FoilOut::AngleOfAttack => f.angle_of_attack_rad,
         FoilOut::PitchAngle => f.pitch_relative_rad,
-        FoilOut::VerticalMotion => f.pivot_vertical_motion_m,
+        FoilOut::VerticalMotion => f.pivot_normal_motion_m,
         FoilOut::PivotTorque => f.pivot_moment_nm,
         FoilOut::ActuationPower => f.actuation_power_w,
         FoilOut::MeanThrust => f.mean_thrust_n,

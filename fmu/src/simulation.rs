@@ -107,7 +107,10 @@ pub fn ship_foil(p: &ParameterStore, slot: usize) -> Result<ShipFoil, String> {
     };
     let pitch = match integer(p, Key::FoilParameter(slot, FoilParam::PitchMode)) {
         0 => FoilPitch::Fixed { angle_rad: 0.0 },
-        1 => FoilPitch::Active { w: r(FoilParam::W) },
+        1 => FoilPitch::Active {
+            w: r(FoilParam::W),
+            wave_corrected: true,
+        },
         m @ (2 | 3) => {
             let what = if m == 2 {
                 "torsion spring"

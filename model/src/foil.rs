@@ -423,8 +423,19 @@ pub enum GustPath {
     Kuessner,
 }
 
+/// Lag of the circulation behind the downwash.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Circulation {
+    /// Wagner (and Kuessner) lag states: harmonic motion gives the Jones fit of C(k).
+    Unsteady,
+    /// Quasi-steady, C(k) = S(k) = 1 (the core seed's linear theory): the circulation follows
+    /// the 3/4-chord downwash (the orbital velocity included) instantly; no lag states.
+    QuasiSteady,
+}
+
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FoilOptions {
+    pub circulation: Circulation,
     /// Apply the finite-span factor AR/(AR + 2) chi (core seed eq. 14) and induced drag;
     /// false gives the 2D section (AR -> infinity).
     pub three_d: bool,
@@ -445,6 +456,7 @@ pub struct FoilOptions {
 impl Default for FoilOptions {
     fn default() -> Self {
         FoilOptions {
+            circulation: Circulation::Unsteady,
             three_d: true,
             chi: 1.0,
             stall: true,
@@ -720,15 +732,36 @@ impl Foil {
     }
 
     pub fn states_per_strip(&self) -> usize {
-        let gust = match self.options.gust_path {
-            GustPath::Wagner => 0,
-            GustPath::Kuessner => 2,
-        };
         let stall = match self.options.dynamic_stall {
             DynamicStall::Off => 0,
             DynamicStall::Oye { .. } => 1,
         };
-        2 + gust + stall
+        self.lag_states_per_strip() + stall
+    }
+
+    /// Wagner (2) and Kuessner (2) states per strip; none when quasi-steady.
+    fn lag_states_per_strip(&self) -> usize {
+        match (self.options.circulation, self.options.gust_path) {
+            (Circulation::QuasiSteady, _) => 0,
+            (Circulation::Unsteady, GustPath::Wagner) => 2,
+            (Circulation::Unsteady, GustPath::Kuessner) => 4,
+        }
+    }
+
+    /// Effective (lagged) downwash w_eff of a strip from its lag states `x` (notes section 1):
+    /// (1 - A1 - A2) w34 + lambda_1 + lambda_2 (+ the Kuessner gust terms); w34 when
+    /// quasi-steady.
+    fn effective_downwash(&self, x: &[f64], flow: &StripFlow) -> f64 {
+        match self.lag_states_per_strip() {
+            0 => flow.w34,
+            n => {
+                let mut w = (1.0 - WAGNER_A[0] - WAGNER_A[1]) * flow.w34 + x[0] + x[1];
+                if n == 4 {
+                    w += (1.0 - KUESSNER_A[0] - KUESSNER_A[1]) * flow.w_gust + x[2] + x[3];
+                }
+                w
+            }
+        }
     }
 
     pub fn n_states(&self) -> usize {
@@ -788,7 +821,13 @@ impl Foil {
         let v_x = input.speed_m_s - si.wave_velocity_x_m_s;
         let v_n = si.wave_velocity_n_m_s - si.normal_velocity_m_s;
         let v_t = v_x * cos_t - v_n * sin_t;
-        let (w_n_wagner, w_gust, wave_accel) = match self.options.gust_path {
+        // Quasi-steady: the gust enters the downwash directly, as on the Wagner path.
+        let kuessner = self.lag_states_per_strip() == 4;
+        let (w_n_wagner, w_gust, wave_accel) = match if kuessner {
+            GustPath::Kuessner
+        } else {
+            GustPath::Wagner
+        } {
             GustPath::Wagner => (v_n, 0.0, si.wave_acceleration_n_m_s2),
             GustPath::Kuessner => (-si.normal_velocity_m_s, si.wave_velocity_n_m_s * cos_t, 0.0),
         };
@@ -835,13 +874,15 @@ impl Foil {
             let b = 0.5 * c;
             let a = strip.theodorsen_a;
             let rate = Self::reduced_rate(&flow, c);
-            // Wagner states: d(lambda_i)/dt = (b_i/T_u)(A_i w34 - lambda_i).
-            let mut w_eff = (1.0 - WAGNER_A[0] - WAGNER_A[1]) * flow.w34 + x[0] + x[1];
-            for i in 0..2 {
-                dx[i] = rate * WAGNER_B[i] * (WAGNER_A[i] * flow.w34 - x[i]);
+            // Wagner states: d(lambda_i)/dt = (b_i/T_u)(A_i w34 - lambda_i); Kuessner alike.
+            let lags = self.lag_states_per_strip();
+            let w_eff = self.effective_downwash(x, &flow);
+            if lags >= 2 {
+                for i in 0..2 {
+                    dx[i] = rate * WAGNER_B[i] * (WAGNER_A[i] * flow.w34 - x[i]);
+                }
             }
-            if self.options.gust_path == GustPath::Kuessner {
-                w_eff += (1.0 - KUESSNER_A[0] - KUESSNER_A[1]) * flow.w_gust + x[2] + x[3];
+            if lags == 4 {
                 for i in 0..2 {
                     dx[2 + i] = rate * KUESSNER_B[i] * (KUESSNER_A[i] * flow.w_gust - x[2 + i]);
                 }
@@ -951,18 +992,15 @@ impl Foil {
             let ds = rate * dt;
             let x = &mut state[j * m..(j + 1) * m];
             // Effective downwash at the start (for f_st) before the update.
-            let alpha_at = |x: &[f64], f: &StripFlow| {
-                let mut w = (1.0 - WAGNER_A[0] - WAGNER_A[1]) * f.w34 + x[0] + x[1];
-                if self.options.gust_path == GustPath::Kuessner {
-                    w += (1.0 - KUESSNER_A[0] - KUESSNER_A[1]) * f.w_gust + x[2] + x[3];
-                }
-                w.atan2(f.v_t)
-            };
+            let alpha_at = |x: &[f64], f: &StripFlow| self.effective_downwash(x, f).atan2(f.v_t);
             let alpha0 = alpha_at(x, &f0);
-            for i in 0..2 {
-                x[i] = exact_lag_step(x[i], WAGNER_A[i], WAGNER_B[i] * ds, f0.w34, f1.w34);
+            let lags = self.lag_states_per_strip();
+            if lags >= 2 {
+                for i in 0..2 {
+                    x[i] = exact_lag_step(x[i], WAGNER_A[i], WAGNER_B[i] * ds, f0.w34, f1.w34);
+                }
             }
-            if self.options.gust_path == GustPath::Kuessner {
+            if lags == 4 {
                 for i in 0..2 {
                     let bds = KUESSNER_B[i] * ds;
                     x[2 + i] = exact_lag_step(x[2 + i], KUESSNER_A[i], bds, f0.w_gust, f1.w_gust);

@@ -210,6 +210,8 @@ pub struct Ship {
     coupling: Option<FoilCoupling>,
     /// Start of the foils' running means (s).
     average_start_s: f64,
+    /// Pitch commands of the foils (rad, relative to the hull), one per foil.
+    pitch_commands: Vec<f64>,
 }
 
 fn restrict4(m: &Matrix6<f64>) -> Matrix4<f64> {
@@ -378,6 +380,7 @@ impl Ship {
             time_s: 0.0,
             external_force: [0.0; 4],
             rk4: Rk4::new(n_state),
+            pitch_commands: vec![0.0; coupling.as_ref().map_or(0, |c| c.foils.len())],
             coupling,
             average_start_s: 0.0,
         })
@@ -864,18 +867,57 @@ impl Ship {
 // is resolved by a fixed-point iteration on the accelerations at each evaluation, which converges
 // at the ratio of those small terms to the ship's inertia.
 
-/// Pitch of a foil relative to the hull (nose up positive, the foil's theta_rel).
+/// Pitch of a foil relative to the hull (the foil's theta_rel: nose up for a horizontal foil,
+/// nose to port for a vertical one).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum FoilPitch {
     /// A fixed angle to the hull (rad).
     Fixed { angle_rad: f64 },
-    /// Active rule theta_rel = w atan((hd - v_w)/U) at the pivot (core seed eq. 2 with the
-    /// inflow of eqs. 10, 13: hd the pivot's vertical velocity, v_w the wave's vertical orbital
-    /// velocity there), relative to the hull as in the seed's eqs. 13, 19, 20 and
-    /// `foil_linear::PitchReference::Hull`: the absolute angle is theta_rel - ship pitch.
+    /// Active rule theta_rel = w atan((hd - v_w)/U) (core seed eqs. 2, 6; hd the normal velocity
+    /// of the reference point: the pivot of a horizontal foil, the midspan point of the pitch
+    /// axis of a vertical one), relative to the hull as in the seed's eqs. 13, 19, 20 and
+    /// `foil_linear::PitchReference::Hull`: the absolute angle is theta_rel - ship pitch for a
+    /// horizontal foil, theta_rel for a vertical one (no yaw). With `wave_corrected` the
+    /// wave's normal orbital velocity v_w at the reference point is included (second seed
+    /// eq. 3.5, and the inflow of the core seed's eqs. 10, 13); without it v_w = 0 (eq. 2).
     /// w in [0, 1] (0 fixed, 1 feathering).
-    Active { w: f64 },
+    Active { w: f64, wave_corrected: bool },
+    /// Torsion spring at the pivot: the pitch is its own degree of freedom (third seed eq. 3).
+    Spring(SpringPitch),
+    /// The pitch follows an external command (`Ship::set_pitch_command`) through a first-order
+    /// actuator with a rate limit.
+    Command(PitchActuator),
 }
+
+/// A semi-passive foil on a torsion spring and damper between foil and hull (third seed eq. 3,
+/// foil-notes section 3): (I_p + I_a) theta_dd = M_water - k (theta_rel - theta_0) -
+/// c d(theta_rel)/dt, with the foil's added pitch inertia I_a on the left-hand side. The foil's
+/// mass centre is taken on the pitch axis (no static-moment coupling).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpringPitch {
+    /// Spring stiffness k (N m/rad), > 0.
+    pub stiffness_nm_per_rad: f64,
+    /// Damper c between foil and hull (N m s/rad), >= 0: the power it absorbs is harvested.
+    pub damping_nm_s_per_rad: f64,
+    /// Structural pitch inertia about the pitch axis I_p (kg m^2), >= 0.
+    pub inertia_kg_m2: f64,
+    /// Neutral angle of the spring relative to the hull theta_0 (rad).
+    pub neutral_rad: f64,
+}
+
+/// Pitch actuator of the command mode: d(theta_rel)/dt = clamp((theta_cmd - theta_rel)/tau,
+/// -r, r).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PitchActuator {
+    /// Time constant tau (s), > 0.
+    pub time_constant_s: f64,
+    /// Largest pitch rate r (rad/s), > 0.
+    pub rate_limit_rad_s: f64,
+}
+
+/// Largest foil pitch relative to the hull accepted for fixed angles, commands and neutral
+/// angles (rad, about 29 deg).
+pub const MAX_FOIL_PITCH_RAD: f64 = 0.5;
 
 /// A foil attached to the ship.
 #[derive(Debug, Clone, PartialEq)]
@@ -909,8 +951,12 @@ pub struct ShipFoilOutput {
     pub thrust_n: f64,
     /// Circulatory lift normal to the effective inflow (N).
     pub lift_n: f64,
-    /// Vertical force of the water on the foil (N, up), added mass included.
+    /// Vertical force of the water on the foil (N, up), added mass included; 0 for a
+    /// vertical foil.
     pub vertical_force_n: f64,
+    /// Side force of the water on the foil (N, to port), added mass included; 0 for a
+    /// horizontal foil.
+    pub side_force_n: f64,
     /// Span-weighted mean effective angle of attack (rad).
     pub angle_of_attack_rad: f64,
     /// Foil pitch relative to the hull and absolute (rad, nose up).
@@ -918,8 +964,9 @@ pub struct ShipFoilOutput {
     pub pitch_absolute_rad: f64,
     /// Rate of the relative pitch (rad/s).
     pub pitch_relative_rate_rad_s: f64,
-    /// Vertical displacement of the root pivot (m, up).
-    pub pivot_vertical_motion_m: f64,
+    /// Displacement of the root pivot along the foil normal (m: up for a horizontal foil, to
+    /// port for a vertical one).
+    pub pivot_normal_motion_m: f64,
     /// Water's moment on the foil about its pitch axis (N m, nose up positive); the actuator
     /// torque that holds the prescribed pitch is its opposite.
     pub pivot_moment_nm: f64,
@@ -1114,9 +1161,20 @@ fn validate_ship_foil(f: &ShipFoil, def: &ShipDefinition, number: usize) -> Resu
     }
     match f.pitch {
         FoilPitch::Fixed { angle_rad } => {
-            crate::error::in_range(&name("pitchAngle"), angle_rad, -0.5, 0.5)?;
+            crate::error::in_range(
+                &name("pitchAngle"),
+                angle_rad,
+                -MAX_FOIL_PITCH_RAD,
+                MAX_FOIL_PITCH_RAD,
+            )?;
         }
-        FoilPitch::Active { w } => {
+        FoilPitch::Spring(_) | FoilPitch::Command(_) => {
+            return Err(ModelError::InvalidInput {
+                name: name("pitchMode"),
+                reason: "spring and command pitch are not yet supported".into(),
+            });
+        }
+        FoilPitch::Active { w, .. } => {
             crate::error::in_range(&name("w"), w, 0.0, 1.0)?;
             if !(def.speed_m_s > 0.0) {
                 return Err(crate::error::invalid(
@@ -1179,10 +1237,19 @@ impl AttachedFoil {
         let hdd = crate::dof::vertical_displacement(xdd[1], xdd[2], xdd[3], lever, yp);
         let (theta_rel, theta_rel_rate) = match self.foil.pitch {
             FoilPitch::Fixed { angle_rad } => (angle_rad, 0.0),
-            FoilPitch::Active { w } => {
+            FoilPitch::Spring(_) | FoilPitch::Command(_) => (0.0, 0.0),
+            FoilPitch::Active { w, wave_corrected } => {
                 // theta_rel = w atan(r), r = (hd - v_w)/U; its rate w r'/(1 + r^2).
-                let r = (hd - waves.pivot_vertical_velocity) / u;
-                let rd = (hdd - waves.pivot_vertical_acceleration) / u;
+                let (vw, vwd) = if wave_corrected {
+                    (
+                        waves.pivot_vertical_velocity,
+                        waves.pivot_vertical_acceleration,
+                    )
+                } else {
+                    (0.0, 0.0)
+                };
+                let r = (hd - vw) / u;
+                let rd = (hdd - vwd) / u;
                 (w * r.atan(), w * rd / (1.0 + r * r))
             }
         };
@@ -1339,11 +1406,12 @@ impl Ship {
                     thrust_n: e.thrust,
                     lift_n: e.output.lift_n,
                     vertical_force_n: e.output.normal_force_n,
+                    side_force_n: 0.0,
                     angle_of_attack_rad: e.output.angle_of_attack_rad,
                     pitch_relative_rad: e.pitch_relative,
                     pitch_absolute_rad: e.pitch_absolute,
                     pitch_relative_rate_rad_s: e.pitch_relative_rate,
-                    pivot_vertical_motion_m: e.pivot_motion,
+                    pivot_normal_motion_m: e.pivot_motion,
                     pivot_moment_nm: e.output.pivot_moment_nm,
                     actuation_power_w: e.actuation_power,
                     ship_power_w: e.ship_power,
@@ -1356,6 +1424,26 @@ impl Ship {
                 }
             })
             .collect())
+    }
+
+    /// Sets the pitch command (rad, relative to the hull) of foil `index` (0-based among the
+    /// ship's foils), used by `FoilPitch::Command` foils from the next `advance`.
+    pub fn set_pitch_command(&mut self, index: usize, angle_rad: f64) -> Result<()> {
+        let count = self.foil_count();
+        if index >= count {
+            return Err(ModelError::InvalidInput {
+                name: "foil.pitchCommand".into(),
+                reason: format!("foil index {index} with {count} foils"),
+            });
+        }
+        crate::error::in_range(
+            &format!("foil[{}].pitchCommand", index + 1),
+            angle_rad,
+            -MAX_FOIL_PITCH_RAD,
+            MAX_FOIL_PITCH_RAD,
+        )?;
+        self.pitch_commands[index] = angle_rad;
+        Ok(())
     }
 
     /// Restarts the foils' running means from now (e.g. after the start-up transient).

@@ -111,7 +111,10 @@ fn linear_limit_matches_the_frequency_domain_ship_with_the_seed_wing() {
             let omega = omega_for(r, length);
             let td = steady_heave_pitch(
                 vec![seed_wing(
-                    FoilPitch::Active { w },
+                    FoilPitch::Active {
+                        w,
+                        wave_corrected: true,
+                    },
                     linear_foil_options(),
                     false,
                 )],
@@ -120,7 +123,10 @@ fn linear_limit_matches_the_frequency_domain_ship_with_the_seed_wing() {
             );
             let td_rot = steady_heave_pitch(
                 vec![seed_wing(
-                    FoilPitch::Active { w },
+                    FoilPitch::Active {
+                        w,
+                        wave_corrected: true,
+                    },
                     linear_foil_options(),
                     true,
                 )],
@@ -205,7 +211,10 @@ fn a_vanishing_foil_reproduces_the_bare_ship() {
     let foil = ShipFoil::new(
         Foil::naca0012(tiny, options).unwrap(),
         [15.0, 0.0, -3.6],
-        FoilPitch::Active { w: 0.5 },
+        FoilPitch::Active {
+            w: 0.5,
+            wave_corrected: true,
+        },
     );
     let opts = TimeDomainOptions::default();
     let mut bare = Ship::new(def, model, regular_waves(def, 1.0, omega), opts).unwrap();
@@ -240,7 +249,10 @@ fn power_balance_over_a_long_regular_wave_run() {
     let foil = ShipFoil::new(
         Foil::naca0012(Planform::seed_horizontal(), FoilOptions::default()).unwrap(),
         [15.0, 0.0, -3.6],
-        FoilPitch::Active { w: 0.5 },
+        FoilPitch::Active {
+            w: 0.5,
+            wave_corrected: true,
+        },
     );
     let opts = TimeDomainOptions {
         solver_step_s: 0.02,
@@ -303,7 +315,16 @@ fn bad_foils_are_rejected_with_their_names() {
     let (def, model) = ship();
     let waves = || regular_waves(def, 0.1, 0.8);
     let opts = TimeDomainOptions::default();
-    let good = || seed_wing(FoilPitch::Active { w: 0.5 }, FoilOptions::default(), true);
+    let good = || {
+        seed_wing(
+            FoilPitch::Active {
+                w: 0.5,
+                wave_corrected: true,
+            },
+            FoilOptions::default(),
+            true,
+        )
+    };
     let err = |f: ShipFoil| {
         Ship::with_foils(def, model, waves(), opts, vec![f])
             .expect_err("must fail")
@@ -326,12 +347,18 @@ fn bad_foils_are_rejected_with_their_names() {
         "{e}"
     );
     let e = err(ShipFoil {
-        pitch: FoilPitch::Active { w: 1.5 },
+        pitch: FoilPitch::Active {
+            w: 1.5,
+            wave_corrected: true,
+        },
         ..good()
     });
     assert!(e.contains("foil[1].w"), "{e}");
     let e = err(ShipFoil {
-        pitch: FoilPitch::Active { w: f64::NAN },
+        pitch: FoilPitch::Active {
+            w: f64::NAN,
+            wave_corrected: true,
+        },
         ..good()
     });
     assert!(e.contains("foil[1].w"), "{e}");
@@ -349,7 +376,14 @@ fn bad_foils_are_rejected_with_their_names() {
         density_kg_m3: 1000.0,
         ..FoilOptions::default()
     };
-    let e = err(seed_wing(FoilPitch::Active { w: 0.5 }, fresh, true));
+    let e = err(seed_wing(
+        FoilPitch::Active {
+            w: 0.5,
+            wave_corrected: true,
+        },
+        fresh,
+        true,
+    ));
     assert!(e.contains("foil[1].density"), "{e}");
     // The second foil is named as such.
     let e = Ship::with_foils(
