@@ -191,6 +191,9 @@ impl LinearWing {
 pub enum UnsteadyModel {
     /// C(k) = S(k) = 1 and the seed's root-chord added mass (the seed's eqs. 18-22).
     QuasiSteady,
+    /// C(k) = S(k) = 1 with each strip's own chord in the added mass (the time-domain foil's
+    /// `Circulation::QuasiSteady`).
+    QuasiSteadyLocalChord,
     /// Exact Theodorsen and Sears functions at each strip's reduced frequency (seed eq. 17).
     Exact,
 }
@@ -509,7 +512,9 @@ fn wing_model(
         let phi = Vector4::from(s.phi);
         let k = we * s.chord / (2.0 * u);
         let (c_k, s_k) = match options.unsteady {
-            UnsteadyModel::QuasiSteady => (Complex64::new(1.0, 0.0), Complex64::new(1.0, 0.0)),
+            UnsteadyModel::QuasiSteady | UnsteadyModel::QuasiSteadyLocalChord => {
+                (Complex64::new(1.0, 0.0), Complex64::new(1.0, 0.0))
+            }
             UnsteadyModel::Exact => (theodorsen(k)?, sears(k)?),
         };
         // Lift per radian: (1/2) rho U^2 c ds chi AR/(AR+2) 2 pi (eqs. 14, 16).
@@ -518,7 +523,7 @@ fn wing_model(
         // seed's root chord (eq. 18a) or the local chord.
         let chord_am = match options.unsteady {
             UnsteadyModel::QuasiSteady => wing.chord_root_m,
-            UnsteadyModel::Exact => s.chord,
+            UnsteadyModel::QuasiSteadyLocalChord | UnsteadyModel::Exact => s.chord,
         };
         let added_mass = lift_slope * chord_am / (4.0 * u * u);
         let v = wave.normal_velocity(def, wing.arrangement, s);

@@ -6,7 +6,7 @@
 mod common;
 
 use common::*;
-use foilhull_model::foil::{Arrangement, Foil, FoilOptions, Planform};
+use foilhull_model::foil::{Foil, FoilOptions, Planform};
 use foilhull_model::foil_linear::{rao_with_wings, LinearFoilOptions, LinearWing, UnsteadyModel};
 use foilhull_model::frequency_domain::rao;
 use foilhull_model::radiation::RadiationModel;
@@ -330,22 +330,6 @@ fn bad_foils_are_rejected_with_their_names() {
             .expect_err("must fail")
             .to_string()
     };
-    let vertical = ShipFoil {
-        foil: Foil::naca0012(
-            Planform {
-                arrangement: Arrangement::Vertical,
-                ..Planform::seed_horizontal()
-            },
-            FoilOptions::default(),
-        )
-        .unwrap(),
-        ..good()
-    };
-    let e = err(vertical);
-    assert!(
-        e.contains("foil[1].arrangement") && e.contains("not yet supported"),
-        "{e}"
-    );
     let e = err(ShipFoil {
         pitch: FoilPitch::Active {
             w: 1.5,
@@ -366,12 +350,12 @@ fn bad_foils_are_rejected_with_their_names() {
         pitch: FoilPitch::Fixed { angle_rad: 2.0 },
         ..good()
     });
-    assert!(e.contains("foil[1].pitchAngle"), "{e}");
+    assert!(e.contains("foil[1].neutralPitch"), "{e}");
     let e = err(ShipFoil {
         pivot_m: [15.0, f64::INFINITY, -3.6],
         ..good()
     });
-    assert!(e.contains("foil[1].pivot.y"), "{e}");
+    assert!(e.contains("foil[1].y"), "{e}");
     let fresh = FoilOptions {
         density_kg_m3: 1000.0,
         ..FoilOptions::default()
@@ -401,5 +385,5 @@ fn bad_foils_are_rejected_with_their_names() {
     )
     .expect_err("must fail")
     .to_string();
-    assert!(e.contains("foil[2].pivot.x"), "{e}");
+    assert!(e.contains("foil[2].x"), "{e}");
 }

@@ -1,0 +1,831 @@
+//! Foils attached to the hull (issue 4, two-way coupling).
+//!
+//! Kinematics. A horizontal foil's pitch axis crosses its strips at the pivot x; the strip at
+//! ship-frame (x_p, y_p + s, z_p) moves vertically by h = heave + (y_p + s) roll - (x_p - xG)
+//! pitch (`dof::vertical_displacement`), along the mode vector phi = (0, 1, y_p + s, -(x_p - xG)).
+//! A vertical foil (root at the top, span downwards) has its strip at (x_p, y_p, z_p + s), s < 0,
+//! moving to port by h = sway - (z_p + s - zG) roll (`dof::transverse_displacement`, yaw
+//! neglected as in the core seed, section 5), phi = (1, 0, -(z_p + s - zG), 0).
+//!
+//! Forces act on the ship by virtual work, Q = sum_s phi(s) F_n(s), plus the thrust T at depth:
+//! pitch (z - zG) T, and, for a horizontal foil, the moment the pitch mechanism transmits: the
+//! water's pivot moment M_p for a held pitch (fixed, active, command), the spring and damper
+//! moment for a spring foil (a vertical foil's pivot moment is a yaw moment, outside the four
+//! dofs). The foil's normal added mass sum m_s phi phi^T joins M + A_inf on the left-hand side;
+//! the rest of the acceleration dependence (wetted fraction, cos theta, pitch-rate and
+//! pitch-acceleration terms, the active rule's rate, a spring foil's pitch acceleration) is
+//! resolved by a fixed-point iteration on the accelerations at each evaluation, which converges
+//! at the ratio of those small terms to the inertias.
+//!
+//! Pitch. The chord angle relative to the hull theta_rel is fixed, set by the active rule,
+//! a state of the actuator (command mode: theta_rel) or a degree of freedom (spring: theta_rel
+//! and its rate). The absolute chord angle the foil sees is theta_rel - ship pitch for a
+//! horizontal foil, theta_rel for a vertical one.
+//!
+//! State layout per foil, after the ship's: lag states of `Foil`, pitch states (0, 1 or 2),
+//! then `FOIL_INTEGRALS` running integrals (thrust, actuation, ship, wave, dissipated work).
+
+use super::*;
+use crate::foil::Arrangement;
+
+/// Pitch of a foil relative to the hull (the foil's theta_rel: nose up for a horizontal foil,
+/// nose to port for a vertical one).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FoilPitch {
+    /// A fixed angle to the hull (rad).
+    Fixed { angle_rad: f64 },
+    /// Active rule theta_rel = w atan((hd - v_w)/U) (core seed eqs. 2, 6; hd the normal velocity
+    /// of the reference point: the pivot of a horizontal foil, the midspan point of the pitch
+    /// axis of a vertical one), relative to the hull as in the seed's eqs. 13, 19, 20 and
+    /// `foil_linear::PitchReference::Hull`: the absolute angle is theta_rel - ship pitch for a
+    /// horizontal foil, theta_rel for a vertical one (no yaw). With `wave_corrected` the
+    /// wave's normal orbital velocity v_w at the reference point is included (second seed
+    /// eq. 3.5, and the inflow of the core seed's eqs. 10, 13); without it v_w = 0 (eq. 2).
+    /// w in [0, 1] (0 fixed, 1 feathering).
+    Active { w: f64, wave_corrected: bool },
+    /// Torsion spring at the pivot: the pitch is its own degree of freedom (third seed eq. 3).
+    Spring(SpringPitch),
+    /// The pitch follows an external command (`Ship::set_pitch_command`) through a first-order
+    /// actuator with a rate limit.
+    Command(PitchActuator),
+}
+
+/// A semi-passive foil on a torsion spring and damper between foil and hull (third seed eq. 3,
+/// foil-notes section 3): (I_p + I_a) theta_dd = M_water - k (theta_rel - theta_0) -
+/// c d(theta_rel)/dt, with the foil's added pitch inertia I_a on the left-hand side. The foil's
+/// mass centre is taken on the pitch axis (no static-moment coupling).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpringPitch {
+    /// Spring stiffness k (N m/rad), > 0.
+    pub stiffness_nm_per_rad: f64,
+    /// Damper c between foil and hull (N m s/rad), >= 0: the power it absorbs is harvested.
+    pub damping_nm_s_per_rad: f64,
+    /// Structural pitch inertia about the pitch axis I_p (kg m^2), >= 0.
+    pub inertia_kg_m2: f64,
+    /// Neutral angle of the spring relative to the hull theta_0 (rad).
+    pub neutral_rad: f64,
+}
+
+/// Pitch actuator of the command mode: d(theta_rel)/dt = clamp((theta_cmd - theta_rel)/tau,
+/// -r, r).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PitchActuator {
+    /// Time constant tau (s), > 0.
+    pub time_constant_s: f64,
+    /// Largest pitch rate r (rad/s), > 0.
+    pub rate_limit_rad_s: f64,
+}
+
+/// Largest foil pitch relative to the hull accepted for fixed angles, commands and neutral
+/// angles (rad, about 29 deg).
+pub const MAX_FOIL_PITCH_RAD: f64 = 0.5;
+
+/// A foil attached to the ship.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShipFoil {
+    pub foil: crate::foil::Foil,
+    /// Root pivot (pitch axis on the root chord) in the ship frame (m): on the plane of symmetry
+    /// of a horizontal foil, at the upper end of a vertical one.
+    pub pivot_m: [f64; 3],
+    pub pitch: FoilPitch,
+    /// Include the chord rotation terms of a held pitch (fixed, active): the pitch rate in the
+    /// 3/4-chord downwash and the non-circulatory pitch-rate and pitch-acceleration terms (from
+    /// the ship's pitch and the active rule). The seed's linear theory (and `foil_linear`)
+    /// neglects them. Spring and command foils always include them.
+    pub rotation_terms: bool,
+}
+
+impl ShipFoil {
+    /// A foil with the rotation terms included.
+    pub fn new(foil: crate::foil::Foil, pivot_m: [f64; 3], pitch: FoilPitch) -> Self {
+        Self {
+            foil,
+            pivot_m,
+            pitch,
+            rotation_terms: true,
+        }
+    }
+
+    fn vertical(&self) -> bool {
+        self.foil.geometry.planform.arrangement == Arrangement::Vertical
+    }
+
+    /// Number of pitch states: theta_rel of the actuator, theta_rel and its rate of a spring.
+    fn pitch_states(&self) -> usize {
+        match self.pitch {
+            FoilPitch::Fixed { .. } | FoilPitch::Active { .. } => 0,
+            FoilPitch::Command(_) => 1,
+            FoilPitch::Spring(_) => 2,
+        }
+    }
+}
+
+/// Outputs of one attached foil at the current instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ShipFoilOutput {
+    /// Force along +x (N), positive forward (a surge force, not in the four dofs).
+    pub thrust_n: f64,
+    /// Circulatory lift normal to the effective inflow (N).
+    pub lift_n: f64,
+    /// Vertical force of the water on the foil (N, up), added mass included; 0 for a
+    /// vertical foil.
+    pub vertical_force_n: f64,
+    /// Side force of the water on the foil (N, to port), added mass included; 0 for a
+    /// horizontal foil.
+    pub side_force_n: f64,
+    /// Span-weighted mean effective angle of attack (rad).
+    pub angle_of_attack_rad: f64,
+    /// Foil pitch relative to the hull and absolute (rad, nose up / nose to port).
+    pub pitch_relative_rad: f64,
+    pub pitch_absolute_rad: f64,
+    /// Rate of the relative pitch (rad/s).
+    pub pitch_relative_rate_rad_s: f64,
+    /// Displacement of the root pivot along the foil normal (m: up for a horizontal foil, to
+    /// port for a vertical one).
+    pub pivot_normal_motion_m: f64,
+    /// Water's moment on the foil about its pitch axis (N m, in the sense of theta).
+    pub pivot_moment_nm: f64,
+    /// Power the hull delivers to the foil through its pitch mechanism (W): -M_p
+    /// d(theta_rel)/dt for a held pitch (the actuator), the spring and damper's moment times
+    /// d(theta_rel)/dt for a spring foil (its mean is minus the damper's harvested power).
+    pub actuation_power_w: f64,
+    /// Power the ship's motion delivers to the foil: -Q . xd (W).
+    pub ship_power_w: f64,
+    /// Power the wave orbital flow delivers: sum over strips F_n w_n + T u_w (W).
+    pub wave_power_w: f64,
+    /// Power the water dissipates: drag and wake (`FoilOutput::wake_power_w`) (W). A spring
+    /// foil's damper is on the actuation side (its harvested power is -actuation power).
+    pub dissipated_power_w: f64,
+    /// Generalised force on sway, heave, roll, pitch about G (N, N m).
+    pub generalized_force: [f64; 4],
+    /// Means since the last `reset_foil_averages` (or t = 0): thrust (N), actuation, ship,
+    /// wave and dissipated power (W), from integrals carried in the state (cost independent of
+    /// time).
+    pub mean_thrust_n: f64,
+    pub mean_actuation_power_w: f64,
+    pub mean_ship_power_w: f64,
+    pub mean_wave_power_w: f64,
+    pub mean_dissipated_power_w: f64,
+}
+
+/// Running integrals per foil: thrust impulse, actuation, ship, wave and dissipated work.
+const FOIL_INTEGRALS: usize = 5;
+/// Fixed-point iterations on the accelerations: at most this many, stopping when the change
+/// is below `ACCELERATION_TOLERANCE` relative to the acceleration.
+const MAX_COUPLING_ITERATIONS: usize = 20;
+const ACCELERATION_TOLERANCE: f64 = 1e-12;
+
+const SWAY4: usize = 0;
+
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct AttachedFoil {
+    foil: ShipFoil,
+    /// Lever x_p - xG and z_p - zG (m).
+    x_rel_g: f64,
+    z_rel_g: f64,
+    /// Offset of the lag states; the pitch states and the integrals follow.
+    offset: usize,
+    n_lag: usize,
+    n_pitch: usize,
+    /// Roll lever of the active rule's reference point from the root (0 horizontal: the pivot;
+    /// span/2 vertical: midspan, core seed eq. 6).
+    reference_lever_m: f64,
+    /// Added pitch inertia of the whole foil, sum pi rho b^4 (1/8 + a^2) ds (kg m^2).
+    added_pitch_inertia_kg_m2: f64,
+    /// Wave probes at the strips' pitch-axis points and at the active rule's reference point
+    /// (mean positions).
+    strip_probes: Vec<crate::waves::WaveProbe>,
+    reference_probe: crate::waves::WaveProbe,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct FoilCoupling {
+    foils: Vec<AttachedFoil>,
+    /// (M + A_inf + sum m_s phi phi^T)^{-1}, and the foil part sum m_s phi phi^T.
+    inverse_mass: Matrix4<f64>,
+    foil_mass: Matrix4<f64>,
+    speed_m_s: f64,
+    /// One past the last state.
+    pub(super) end: usize,
+}
+
+/// The coupled evaluation at one instant.
+pub(super) struct CoupledSolution {
+    pub(super) acceleration: [f64; 4],
+    foils: Vec<FoilEvaluation>,
+}
+
+struct FoilEvaluation {
+    output: crate::foil::FoilOutput,
+    pitch_relative: f64,
+    pitch_relative_rate: f64,
+    pitch_absolute: f64,
+    pivot_motion: f64,
+    generalized: [f64; 4],
+    actuation_power: f64,
+    ship_power: f64,
+    wave_power: f64,
+    dissipated_power: f64,
+    /// Derivatives of the pitch states.
+    pitch_state_derivative: [f64; 2],
+    /// A spring foil's absolute pitch acceleration implied by this evaluation.
+    pitch_acceleration: f64,
+}
+
+/// Wave at the strips and at the active rule's reference point of one foil.
+struct FoilWaves {
+    strips: Vec<crate::foil::StripWave>,
+    reference_normal_velocity: f64,
+    reference_normal_acceleration: f64,
+}
+
+/// Pitch of a foil at one instant: relative angle and rate, and the relative acceleration.
+struct PitchKinematics {
+    relative: f64,
+    relative_rate: f64,
+    relative_acceleration: f64,
+}
+
+impl FoilCoupling {
+    pub(super) fn new(
+        def: &ShipDefinition,
+        mass: &Matrix4<f64>,
+        foils: Vec<ShipFoil>,
+        first_offset: usize,
+        waves: &WaveField,
+    ) -> Result<Self> {
+        let (xg, zg) = (def.hull.mass.xg_m, def.hull.mass.zg_m);
+        let mut foil_mass = Matrix4::zeros();
+        let mut attached = Vec::with_capacity(foils.len());
+        let mut offset = first_offset;
+        for (i, f) in foils.into_iter().enumerate() {
+            validate_ship_foil(&f, def, i + 1)?;
+            let [xp, yp, zp] = f.pivot_m;
+            let (x, z) = (xp - xg, zp - zg);
+            add_foil_mass(&mut foil_mass, &f, x, z);
+            let n_lag = f.foil.n_states();
+            let n_pitch = f.pitch_states();
+            let vertical = f.vertical();
+            let strips = &f.foil.geometry.strips;
+            let strip_probes = strips
+                .iter()
+                .map(|st| {
+                    let s = st.span_coordinate_m;
+                    if vertical {
+                        waves.probe(xp, yp, zp + s)
+                    } else {
+                        waves.probe(xp, yp + s, zp)
+                    }
+                })
+                .collect();
+            let span = f.foil.geometry.planform.span_m;
+            let reference_lever_m = if vertical { 0.5 * span } else { 0.0 };
+            let reference_probe = waves.probe(xp, yp, zp - reference_lever_m);
+            let added_pitch_inertia_kg_m2 = f.foil.added_mass().pitch_kg_m2;
+            attached.push(AttachedFoil {
+                strip_probes,
+                reference_probe,
+                x_rel_g: x,
+                z_rel_g: z,
+                offset,
+                n_lag,
+                n_pitch,
+                reference_lever_m,
+                added_pitch_inertia_kg_m2,
+                foil: f,
+            });
+            offset += n_lag + n_pitch + FOIL_INTEGRALS;
+        }
+        let inverse_mass =
+            (mass + foil_mass)
+                .try_inverse()
+                .ok_or_else(|| ModelError::Numerical {
+                    what: "ship mass matrix with foils".into(),
+                    reason: "M + A_inf + foil added mass is singular".into(),
+                })?;
+        Ok(Self {
+            foils: attached,
+            inverse_mass,
+            foil_mass,
+            speed_m_s: def.speed_m_s,
+            end: offset,
+        })
+    }
+
+    pub(super) fn foil_count(&self) -> usize {
+        self.foils.len()
+    }
+
+    /// Lag states at rest, pitch at its start (spring neutral, actuator at 0) and zero
+    /// integrals.
+    pub(super) fn reset_states(&self, state: &mut [f64]) {
+        for f in &self.foils {
+            let init = f.foil.foil.initial_state();
+            state[f.offset..f.offset + f.n_lag].copy_from_slice(&init);
+            let p = f.offset + f.n_lag;
+            state[p..p + f.n_pitch].fill(0.0);
+            if let FoilPitch::Spring(sp) = f.foil.pitch {
+                state[p] = sp.neutral_rad;
+            }
+            let k = p + f.n_pitch;
+            state[k..k + FOIL_INTEGRALS].fill(0.0);
+        }
+    }
+
+    pub(super) fn write_state_derivatives(&self, solved: &CoupledSolution, dydt: &mut [f64]) {
+        for (f, e) in self.foils.iter().zip(&solved.foils) {
+            let lag = &mut dydt[f.offset..f.offset + f.n_lag];
+            if e.output.state_derivative.len() == lag.len() {
+                lag.copy_from_slice(&e.output.state_derivative);
+            } else {
+                lag.fill(f64::NAN);
+            }
+            let p = f.offset + f.n_lag;
+            dydt[p..p + f.n_pitch].copy_from_slice(&e.pitch_state_derivative[..f.n_pitch]);
+            let k = p + f.n_pitch;
+            dydt[k] = e.output.thrust_n;
+            dydt[k + 1] = e.actuation_power;
+            dydt[k + 2] = e.ship_power;
+            dydt[k + 3] = e.wave_power;
+            dydt[k + 4] = e.dissipated_power;
+        }
+        if solved.foils.len() != self.foils.len() {
+            dydt[8..self.end].fill(f64::NAN);
+        }
+    }
+}
+
+/// Adds sum m_s phi phi^T of foil `f` (levers x = x_p - xG, z = z_p - zG) to `m`.
+fn add_foil_mass(m: &mut Matrix4<f64>, f: &ShipFoil, x: f64, z: f64) {
+    let am = f.foil.added_mass();
+    let m0 = am.normal_kg;
+    let (s1, s2) = (am.normal_span_moment_kg_m, am.normal_span_inertia_kg_m2);
+    let (h, r, p) = (HEAVE4, ROLL4, PITCH4);
+    if f.vertical() {
+        // phi = (1, 0, -(z + s), 0).
+        let m1 = -(z * m0 + s1);
+        let m2 = z * z * m0 + 2.0 * z * s1 + s2;
+        m[(SWAY4, SWAY4)] += m0;
+        m[(SWAY4, r)] += m1;
+        m[(r, SWAY4)] += m1;
+        m[(r, r)] += m2;
+    } else {
+        // phi = (0, 1, y_p + s, -x).
+        let yp = f.pivot_m[1];
+        let m1 = yp * m0 + s1;
+        let m2 = yp * yp * m0 + 2.0 * yp * s1 + s2;
+        m[(h, h)] += m0;
+        m[(h, r)] += m1;
+        m[(r, h)] += m1;
+        m[(r, r)] += m2;
+        m[(h, p)] -= x * m0;
+        m[(p, h)] -= x * m0;
+        m[(r, p)] -= x * m1;
+        m[(p, r)] -= x * m1;
+        m[(p, p)] += x * x * m0;
+    }
+}
+
+fn validate_ship_foil(f: &ShipFoil, def: &ShipDefinition, number: usize) -> Result<()> {
+    use crate::error::{finite, in_range, invalid, non_negative, positive};
+    let name = |what: &str| format!("foil[{number}].{what}");
+    for (v, axis) in f.pivot_m.iter().zip(["x", "y", "z"]) {
+        finite(&name(axis), *v)?;
+    }
+    let rho = f.foil.options.density_kg_m3;
+    if (rho - def.water.density_kg_m3).abs() > 1e-9 * def.water.density_kg_m3 {
+        return Err(invalid(
+            &name("density"),
+            rho,
+            &format!("the ship's water has {} kg/m^3", def.water.density_kg_m3),
+        ));
+    }
+    let pitch_limit = |what: &str, v: f64| {
+        in_range(&name(what), v, -MAX_FOIL_PITCH_RAD, MAX_FOIL_PITCH_RAD).map(|_| ())
+    };
+    match f.pitch {
+        FoilPitch::Fixed { angle_rad } => pitch_limit("neutralPitch", angle_rad)?,
+        FoilPitch::Active { w, .. } => {
+            in_range(&name("w"), w, 0.0, 1.0)?;
+            if !(def.speed_m_s > 0.0) {
+                return Err(invalid(
+                    "ship.speed",
+                    def.speed_m_s,
+                    "the active pitch rule needs forward speed > 0",
+                ));
+            }
+        }
+        FoilPitch::Spring(sp) => {
+            positive(&name("springStiffness"), sp.stiffness_nm_per_rad)?;
+            non_negative(&name("pitchDamping"), sp.damping_nm_s_per_rad)?;
+            non_negative(&name("pitchInertia"), sp.inertia_kg_m2)?;
+            pitch_limit("neutralPitch", sp.neutral_rad)?;
+        }
+        FoilPitch::Command(act) => {
+            positive(&name("actuatorTimeConstant"), act.time_constant_s)?;
+            positive(&name("pitchRateLimit"), act.rate_limit_rad_s)?;
+        }
+    }
+    Ok(())
+}
+
+impl AttachedFoil {
+    fn vertical(&self) -> bool {
+        self.foil.vertical()
+    }
+
+    /// Displacement of the root pivot along the foil normal for ship displacements `x`.
+    fn pivot_normal(&self, x: &[f64]) -> f64 {
+        if self.vertical() {
+            crate::dof::transverse_displacement(x[0], x[2], 0.0, self.x_rel_g, self.z_rel_g)
+        } else {
+            let yp = self.foil.pivot_m[1];
+            crate::dof::vertical_displacement(x[1], x[2], x[3], self.x_rel_g, yp)
+        }
+    }
+
+    /// Wave kinematics at the strips' pitch-axis points and at the reference point (mean
+    /// positions in the ship frame, linear), with the submergence below the instantaneous
+    /// surface.
+    fn waves(&self, waves: &WaveField, wt: &crate::waves::WaveTime, y: &[f64]) -> FoilWaves {
+        let [_, yp, zp] = self.foil.pivot_m;
+        let vertical = self.vertical();
+        // The foil normal: ship y for a vertical foil, z for a horizontal one.
+        let n_axis = if vertical { 1 } else { 2 };
+        let strips = self
+            .foil
+            .foil
+            .geometry
+            .strips
+            .iter()
+            .zip(&self.strip_probes)
+            .map(|(st, probe)| {
+                let s = st.span_coordinate_m;
+                let k = waves.probe_kinematics(probe, wt);
+                let (ys, zs) = if vertical { (yp, zp + s) } else { (yp + s, zp) };
+                let z_now =
+                    zs + crate::dof::vertical_displacement(y[1], y[2], y[3], self.x_rel_g, ys);
+                crate::foil::StripWave {
+                    velocity_x_m_s: k.velocity_m_s[0],
+                    velocity_n_m_s: k.velocity_m_s[n_axis],
+                    acceleration_n_m_s2: k.acceleration_m_s2[n_axis],
+                    submergence_m: k.elevation_m - z_now,
+                }
+            })
+            .collect();
+        let k = waves.probe_kinematics(&self.reference_probe, wt);
+        FoilWaves {
+            strips,
+            reference_normal_velocity: k.velocity_m_s[n_axis],
+            reference_normal_acceleration: k.acceleration_m_s2[n_axis],
+        }
+    }
+
+    /// The pitch relative to the hull now: prescribed (fixed, active rule from the reference
+    /// point's normal velocity hd_ref and acceleration) or from the pitch states `p`.
+    fn pitch(
+        &self,
+        u: f64,
+        hd_ref: f64,
+        hdd_ref: f64,
+        waves: &FoilWaves,
+        p: &[f64],
+        command: f64,
+    ) -> PitchKinematics {
+        match self.foil.pitch {
+            FoilPitch::Fixed { angle_rad } => PitchKinematics {
+                relative: angle_rad,
+                relative_rate: 0.0,
+                relative_acceleration: 0.0,
+            },
+            FoilPitch::Active { w, wave_corrected } => {
+                // theta_rel = w atan(r), r = (hd - v_w)/U; its rate w r'/(1 + r^2). The rule's
+                // angular acceleration needs the ship's jerk: neglected.
+                let (vw, vwd) = if wave_corrected {
+                    (
+                        waves.reference_normal_velocity,
+                        waves.reference_normal_acceleration,
+                    )
+                } else {
+                    (0.0, 0.0)
+                };
+                let r = (hd_ref - vw) / u;
+                let rd = (hdd_ref - vwd) / u;
+                PitchKinematics {
+                    relative: w * r.atan(),
+                    relative_rate: w * rd / (1.0 + r * r),
+                    relative_acceleration: 0.0,
+                }
+            }
+            FoilPitch::Command(act) => {
+                // d(theta)/dt = clamp((theta_cmd - theta)/tau, -r, r).
+                let unlimited = (command - p[0]) / act.time_constant_s;
+                let rate = unlimited.clamp(-act.rate_limit_rad_s, act.rate_limit_rad_s);
+                let acceleration = if rate == unlimited {
+                    -rate / act.time_constant_s
+                } else {
+                    0.0
+                };
+                PitchKinematics {
+                    relative: p[0],
+                    relative_rate: rate,
+                    relative_acceleration: acceleration,
+                }
+            }
+            FoilPitch::Spring(_) => PitchKinematics {
+                relative: p[0],
+                relative_rate: p[1],
+                relative_acceleration: 0.0,
+            },
+        }
+    }
+
+    /// The foil's forces for ship state (x, xd) = y[..8], accelerations `xdd`, a spring
+    /// foil's guess of its absolute pitch acceleration and the pitch command.
+    fn evaluate(
+        &self,
+        u: f64,
+        y: &[f64],
+        xdd: &[f64; 4],
+        waves: &FoilWaves,
+        spring_pitch_acceleration: f64,
+        command: f64,
+    ) -> Result<FoilEvaluation> {
+        let (x, xd) = (&y[..4], &y[4..8]);
+        let h = self.pivot_normal(x);
+        let hd = self.pivot_normal(xd);
+        let hdd = self.pivot_normal(xdd);
+        let lever = self.reference_lever_m;
+        let p0 = self.offset + self.n_lag;
+        let p = &y[p0..p0 + self.n_pitch];
+        let pitch = self.pitch(
+            u,
+            hd + lever * xd[2],
+            hdd + lever * xdd[2],
+            waves,
+            p,
+            command,
+        );
+        // Absolute chord angle: the ship's pitch turns a horizontal foil nose down.
+        let (ship_pitch, ship_pitch_rate, ship_pitch_acc) = if self.vertical() {
+            (0.0, 0.0, 0.0)
+        } else {
+            (x[3], xd[3], xdd[3])
+        };
+        let spring = matches!(self.foil.pitch, FoilPitch::Spring(_));
+        let held_rotation =
+            self.foil.rotation_terms || matches!(self.foil.pitch, FoilPitch::Command(_));
+        let (rate, acceleration) = if spring {
+            (
+                pitch.relative_rate - ship_pitch_rate,
+                spring_pitch_acceleration,
+            )
+        } else if held_rotation {
+            (
+                pitch.relative_rate - ship_pitch_rate,
+                pitch.relative_acceleration - ship_pitch_acc,
+            )
+        } else {
+            (0.0, 0.0)
+        };
+        let motion = crate::foil::PivotMotion {
+            speed_m_s: u,
+            normal_displacement_m: h,
+            normal_velocity_m_s: hd,
+            normal_acceleration_m_s2: hdd,
+            roll_rad: x[2],
+            roll_rate_rad_s: xd[2],
+            roll_acceleration_rad_s2: xdd[2],
+            pitch_rad: pitch.relative - ship_pitch,
+            pitch_rate_rad_s: rate,
+            pitch_acceleration_rad_s2: acceleration,
+        };
+        let foil = &self.foil.foil;
+        let input = crate::foil::FoilInput::rigid(&foil.geometry, &motion, &waves.strips)?;
+        let out = foil.evaluate(&y[self.offset..self.offset + self.n_lag], &input)?;
+        // The moment the pitch mechanism passes to the hull (in the sense of theta): the
+        // water's pivot moment for a held pitch; the spring and damper's for a spring foil.
+        let (joint_moment, mut pitch_state_derivative, pitch_acceleration) = match self.foil.pitch {
+            FoilPitch::Spring(sp) => {
+                // (I_p + I_a) theta_dd = M_water + I_a theta_dd_guess + M_joint (third
+                // seed eq. 3, added inertia on the left; M_water contains -I_a theta_dd).
+                let m_joint = -sp.stiffness_nm_per_rad * (pitch.relative - sp.neutral_rad)
+                    - sp.damping_nm_s_per_rad * pitch.relative_rate;
+                let i_a = self.added_pitch_inertia_kg_m2;
+                let theta_dd = (out.pivot_moment_nm + i_a * spring_pitch_acceleration + m_joint)
+                    / (sp.inertia_kg_m2 + i_a);
+                let relative_dd = theta_dd + ship_pitch_acc;
+                (-m_joint, [pitch.relative_rate, relative_dd], theta_dd)
+            }
+            _ => (out.pivot_moment_nm, [pitch.relative_rate, 0.0], 0.0),
+        };
+        if self.n_pitch == 0 {
+            pitch_state_derivative = [0.0; 2];
+        }
+        let fn_ = out.normal_force_n;
+        let generalized = if self.vertical() {
+            [
+                fn_,
+                0.0,
+                -self.z_rel_g * fn_ - out.normal_force_span_moment_nm,
+                self.z_rel_g * out.thrust_n + out.thrust_span_moment_nm,
+            ]
+        } else {
+            let yp = self.foil.pivot_m[1];
+            [
+                0.0,
+                fn_,
+                yp * fn_ + out.normal_force_span_moment_nm,
+                -self.x_rel_g * fn_ - joint_moment + self.z_rel_g * out.thrust_n,
+            ]
+        };
+        let ship_power = -generalized.iter().zip(xd).map(|(q, v)| q * v).sum::<f64>();
+        let wave_power = out
+            .strips
+            .iter()
+            .zip(&waves.strips)
+            .map(|(s, w)| s.normal_force_n * w.velocity_n_m_s + s.thrust_n * w.velocity_x_m_s)
+            .sum();
+        Ok(FoilEvaluation {
+            pitch_relative: pitch.relative,
+            pitch_relative_rate: pitch.relative_rate,
+            pitch_absolute: pitch.relative - ship_pitch,
+            pivot_motion: h,
+            generalized,
+            actuation_power: -joint_moment * pitch.relative_rate,
+            ship_power,
+            wave_power,
+            dissipated_power: out.drag_power_w + out.wake_power_w,
+            pitch_state_derivative,
+            pitch_acceleration,
+            output: out,
+        })
+    }
+}
+
+impl Dynamics<'_> {
+    /// Accelerations and foil forces at (t, y): (M + A_inf + M_f) xdd = F(x, xd) + Q(xdd) +
+    /// M_f xdd solved by fixed-point iteration from xdd = 0 (Q contains -M_f xdd to first order,
+    /// so the iteration only resolves the small remainder), together with each spring foil's
+    /// pitch acceleration. A failed foil evaluation (non-finite state) yields NaN, which
+    /// `advance` reports.
+    pub(super) fn coupled(&self, c: &FoilCoupling, t: f64, y: &[f64]) -> CoupledSolution {
+        let failed = || CoupledSolution {
+            acceleration: [f64::NAN; 4],
+            foils: Vec::new(),
+        };
+        let fe = self.excitation_force(t);
+        let mu = self.memory_force(t, y);
+        let l = self.linear;
+        let mut base = Vector4::zeros();
+        for i in 0..4 {
+            let mut r = fe[i] + self.external_force[i] - mu[i];
+            for j in 0..4 {
+                r -= l.damping[(i, j)] * y[4 + j] + l.stiffness[(i, j)] * y[j];
+            }
+            base[i] = r;
+        }
+        // One sin/cos per wave component for all strips of all foils (probes hold the spatial
+        // factors).
+        let wt = self.waves.wave_time(t);
+        let waves: Vec<FoilWaves> = c
+            .foils
+            .iter()
+            .map(|f| f.waves(self.waves, &wt, y))
+            .collect();
+        let command = |i: usize| self.pitch_commands.get(i).copied().unwrap_or(0.0);
+        let mut xdd = [0.0; 4];
+        let mut pitch_acc = vec![0.0; c.foils.len()];
+        let mut evaluations = Vec::with_capacity(c.foils.len());
+        for _ in 0..MAX_COUPLING_ITERATIONS {
+            let mut rhs = base + c.foil_mass * Vector4::from(xdd);
+            evaluations.clear();
+            let mut pitch_change = 0.0f64;
+            for (i, (f, w)) in c.foils.iter().zip(&waves).enumerate() {
+                let Ok(e) = f.evaluate(c.speed_m_s, y, &xdd, w, pitch_acc[i], command(i)) else {
+                    return failed();
+                };
+                rhs += Vector4::from(e.generalized);
+                let d = (e.pitch_acceleration - pitch_acc[i]).abs();
+                pitch_change = pitch_change.max(d / (e.pitch_acceleration.abs() + 1e-6));
+                pitch_acc[i] = e.pitch_acceleration;
+                evaluations.push(e);
+            }
+            let next = c.inverse_mass * rhs;
+            let change = (0..4).map(|i| (next[i] - xdd[i]).abs()).fold(0.0, f64::max);
+            let size = next.iter().map(|v| v.abs()).fold(0.0, f64::max);
+            xdd = [next[0], next[1], next[2], next[3]];
+            if !(change > ACCELERATION_TOLERANCE * size) && !(pitch_change > ACCELERATION_TOLERANCE)
+            {
+                break;
+            }
+        }
+        // Foil forces consistent with the final accelerations.
+        evaluations.clear();
+        for (i, (f, w)) in c.foils.iter().zip(&waves).enumerate() {
+            let Ok(e) = f.evaluate(c.speed_m_s, y, &xdd, w, pitch_acc[i], command(i)) else {
+                return failed();
+            };
+            evaluations.push(e);
+        }
+        CoupledSolution {
+            acceleration: xdd,
+            foils: evaluations,
+        }
+    }
+}
+
+impl Ship {
+    /// Number of attached foils.
+    pub fn foil_count(&self) -> usize {
+        self.coupling.as_ref().map_or(0, |c| c.foils.len())
+    }
+
+    /// Outputs of every attached foil now (empty for a bare ship).
+    pub fn foil_outputs(&self) -> Result<Vec<ShipFoilOutput>> {
+        let Some(c) = &self.coupling else {
+            return Ok(Vec::new());
+        };
+        let solved = self.dynamics().coupled(c, self.time_s, &self.state);
+        if solved.foils.len() != c.foils.len() {
+            return Err(ModelError::Numerical {
+                what: "foil forces".into(),
+                reason: format!("foil evaluation failed at t = {} s", self.time_s),
+            });
+        }
+        let span = self.time_s - self.average_start_s;
+        let mean = |v: f64| if span > 0.0 { v / span } else { 0.0 };
+        Ok(c.foils
+            .iter()
+            .zip(&solved.foils)
+            .map(|(f, e)| {
+                let k = f.offset + f.n_lag + f.n_pitch;
+                let s = &self.state[k..k + FOIL_INTEGRALS];
+                let normal = e.output.normal_force_n;
+                let (vertical_force_n, side_force_n) = if f.vertical() {
+                    (0.0, normal)
+                } else {
+                    (normal, 0.0)
+                };
+                ShipFoilOutput {
+                    thrust_n: e.output.thrust_n,
+                    lift_n: e.output.lift_n,
+                    vertical_force_n,
+                    side_force_n,
+                    angle_of_attack_rad: e.output.angle_of_attack_rad,
+                    pitch_relative_rad: e.pitch_relative,
+                    pitch_absolute_rad: e.pitch_absolute,
+                    pitch_relative_rate_rad_s: e.pitch_relative_rate,
+                    pivot_normal_motion_m: e.pivot_motion,
+                    pivot_moment_nm: e.output.pivot_moment_nm,
+                    actuation_power_w: e.actuation_power,
+                    ship_power_w: e.ship_power,
+                    wave_power_w: e.wave_power,
+                    dissipated_power_w: e.dissipated_power,
+                    generalized_force: e.generalized,
+                    mean_thrust_n: mean(s[0]),
+                    mean_actuation_power_w: mean(s[1]),
+                    mean_ship_power_w: mean(s[2]),
+                    mean_wave_power_w: mean(s[3]),
+                    mean_dissipated_power_w: mean(s[4]),
+                }
+            })
+            .collect())
+    }
+
+    /// Sets the pitch command (rad, relative to the hull) of foil `index` (0-based among the
+    /// ship's foils), used by `FoilPitch::Command` foils from the next `advance`.
+    pub fn set_pitch_command(&mut self, index: usize, angle_rad: f64) -> Result<()> {
+        let count = self.foil_count();
+        if index >= count {
+            return Err(ModelError::InvalidInput {
+                name: "foil.pitchCommand".into(),
+                reason: format!("foil index {index} with {count} foils"),
+            });
+        }
+        crate::error::in_range(
+            &format!("foil[{}].pitchCommand", index + 1),
+            angle_rad,
+            -MAX_FOIL_PITCH_RAD,
+            MAX_FOIL_PITCH_RAD,
+        )?;
+        self.pitch_commands[index] = angle_rad;
+        Ok(())
+    }
+
+    /// The pitch commands of the foils (rad), in foil order.
+    pub fn pitch_commands(&self) -> &[f64] {
+        &self.pitch_commands
+    }
+
+    /// Restarts the foils' running means from now (e.g. after the start-up transient).
+    pub fn reset_foil_averages(&mut self) {
+        if let Some(c) = &self.coupling {
+            for f in &c.foils {
+                let k = f.offset + f.n_lag + f.n_pitch;
+                self.state[k..k + FOIL_INTEGRALS].fill(0.0);
+            }
+            self.average_start_s = self.time_s;
+        }
+    }
+}

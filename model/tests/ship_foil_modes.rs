@@ -1,0 +1,360 @@
+//! Foil modes on the time-domain ship (issue 4): the quasi-steady (C = 1) linear limit against
+//! the frequency-domain ship with the seed's wings, the vertical wing-keel (sway/roll), the
+//! spring foil's pitch degree of freedom, the command mode's rate-limited actuator, and the
+//! foil's power balance. Each compares with an independent number: the frequency-domain
+//! solution, an analytic natural frequency or actuator response, or conservation of energy.
+
+mod common;
+
+use common::*;
+use foilhull_model::foil::{Arrangement, Circulation, Foil, FoilOptions, Planform};
+use foilhull_model::foil_linear::{rao_with_wings, LinearFoilOptions, LinearWing, UnsteadyModel};
+use foilhull_model::radiation::RadiationModel;
+use foilhull_model::ship::{
+    FoilPitch, PitchActuator, Ship, ShipDefinition, ShipFoil, SpringPitch, TimeDomainOptions,
+};
+use foilhull_model::water::Water;
+use foilhull_model::waves::{SeaState, WaveField};
+use num_complex::Complex64;
+use std::f64::consts::PI;
+use std::sync::OnceLock;
+
+fn ship() -> &'static (ShipDefinition, RadiationModel) {
+    static SHIP: OnceLock<(ShipDefinition, RadiationModel)> = OnceLock::new();
+    SHIP.get_or_init(|| {
+        let def = default_ship(SEED_SPEED_M_S);
+        let model = fitted(&def);
+        (def, model)
+    })
+}
+
+/// Linear-theory foil: quasi-steady circulation, 3D factor, no stall, drag or free surface.
+fn quasi_steady_linear() -> FoilOptions {
+    FoilOptions {
+        circulation: Circulation::QuasiSteady,
+        stall: false,
+        viscous_drag: false,
+        free_surface: false,
+        ..FoilOptions::default()
+    }
+}
+
+/// The seed's vertical wing-keel planform (FMU foil[2] defaults: sweep 1.6 deg, pivot c/3).
+fn seed_vertical_planform() -> Planform {
+    let w = LinearWing::seed_vertical();
+    Planform {
+        arrangement: Arrangement::Vertical,
+        span_m: w.span_m,
+        chord_root_m: w.chord_root_m,
+        chord_tip_m: w.chord_tip_m,
+        sweep_rad: 1.6f64.to_radians(),
+        pivot_fraction: w.pivot_chord_fraction,
+        ..Planform::seed_horizontal()
+    }
+}
+
+/// A seed wing (horizontal or vertical) on the time-domain ship with the active rule, without
+/// the rotation terms the linear theory neglects.
+fn linear_ship_foil(wing: &LinearWing, planform: Planform, options: FoilOptions) -> ShipFoil {
+    ShipFoil {
+        foil: Foil::naca0012(planform, options).unwrap(),
+        pivot_m: [wing.x_m, wing.y_m, wing.z_m],
+        pitch: FoilPitch::Active {
+            w: wing.pitch_control_w,
+            wave_corrected: true,
+        },
+        rotation_terms: false,
+    }
+}
+
+fn regular_waves(def: &ShipDefinition, amplitude: f64, omega: f64, heading: f64) -> WaveField {
+    let sea = SeaState::Regular {
+        amplitude_m: amplitude,
+        period_s: 2.0 * PI / omega,
+        heading_rad: heading,
+    };
+    WaveField::new(&sea, &Water::default(), def.speed_m_s, 20.0).unwrap()
+}
+
+/// Steady complex amplitudes of the four dofs per unit wave amplitude.
+fn steady_amplitudes(
+    foils: Vec<ShipFoil>,
+    omega: f64,
+    heading: f64,
+    amplitude: f64,
+) -> [Complex64; 4] {
+    let (def, model) = ship();
+    let waves = regular_waves(def, amplitude, omega, heading);
+    let we = waves.components()[0].omega_encounter_rad_s;
+    let opts = TimeDomainOptions {
+        solver_step_s: 0.02,
+        ..TimeDomainOptions::default()
+    };
+    let mut s = Ship::with_foils(def, model, waves, opts, foils).unwrap();
+    let period = 2.0 * PI / we.abs();
+    let settle = (240.0 / period).ceil() * period;
+    let window = (40.0 / period).ceil() * period;
+    let dt = period / 64.0;
+    let mut samples = vec![Vec::new(); 4];
+    while s.time_s() < settle + window - 1e-9 {
+        s.advance(dt).unwrap();
+        if s.time_s() > settle + 1e-9 {
+            for (k, x) in s.displacement().iter().enumerate() {
+                samples[k].push((s.time_s(), *x));
+            }
+        }
+    }
+    [0, 1, 2, 3].map(|k| harmonic(&samples[k], we) / amplitude)
+}
+
+fn omega_for(lambda_over_l: f64, length: f64) -> f64 {
+    (2.0 * PI / (lambda_over_l * length) * 9.81).sqrt()
+}
+
+/// Error of `td` against `fd`, relative to |fd|, or to the dof's natural scale (A for
+/// translations, kA for rotations) when |fd| is below 5% of it (as in ship_time_vs_frequency).
+fn judged_error(td: Complex64, fd: Complex64, dof: usize, wavenumber: f64) -> f64 {
+    let scale = if dof == 0 || dof == 1 {
+        1.0
+    } else {
+        wavenumber
+    };
+    if fd.norm() >= 0.05 * scale {
+        (td - fd).norm() / fd.norm()
+    } else {
+        (td - fd).norm() / scale
+    }
+}
+
+const DOF_NAMES: [&str; 4] = ["sway", "heave", "roll", "pitch"];
+
+/// Linear limit with C(k) = S(k) = 1 (issue 4): heave and pitch with the horizontal wing in
+/// head seas; sway and roll with the vertical wing-keel (and the horizontal wing) at 150 and
+/// 90 deg. Small waves (5 cm), no stall, the frequency domain with the same quasi-steady
+/// wing terms and local chords in the added mass.
+#[test]
+fn quasi_steady_linear_limit_matches_the_frequency_domain_with_the_wings() {
+    let (def, _) = ship();
+    let length = def.hull.length_m;
+    let ratios: &[f64] = if cfg!(debug_assertions) {
+        &[1.4]
+    } else {
+        &[0.8, 1.2, 2.0, 4.0]
+    };
+    let horizontal = LinearWing::seed_horizontal();
+    let vertical = LinearWing::seed_vertical();
+    let h_planform = Planform::seed_horizontal();
+    let v_planform = seed_vertical_planform();
+    let fd_options = LinearFoilOptions {
+        unsteady: UnsteadyModel::QuasiSteadyLocalChord,
+        strips: h_planform.strips,
+        ..LinearFoilOptions::default()
+    };
+    let cases: [(f64, bool, &[usize]); 3] = [
+        (180.0, false, &[1, 3]),
+        (150.0, true, &[0, 2]),
+        (90.0, true, &[0, 2]),
+    ];
+    let mut worst = 0.0f64;
+    println!("heading lambda/L dof    |TD|/A       |FD|/A      error (judged)");
+    for (heading_deg, with_keel, judged) in cases {
+        let heading = heading_deg.to_radians();
+        for &r in ratios {
+            let omega = omega_for(r, length);
+            let mut foils = vec![linear_ship_foil(
+                &horizontal,
+                h_planform,
+                quasi_steady_linear(),
+            )];
+            let mut wings = vec![horizontal];
+            if with_keel {
+                foils.push(linear_ship_foil(
+                    &vertical,
+                    v_planform,
+                    quasi_steady_linear(),
+                ));
+                wings.push(vertical);
+            }
+            let td = steady_amplitudes(foils, omega, heading, 0.05);
+            let fd = rao_with_wings(def, &wings, &fd_options, omega, heading)
+                .unwrap()
+                .rao
+                .motion;
+            let wavenumber = 2.0 * PI / (r * length);
+            for d in 0..4 {
+                let e = judged_error(td[d], fd[d], d, wavenumber);
+                let mark = if judged.contains(&d) { "*" } else { " " };
+                println!(
+                    "{heading_deg:5.0}  {r:6.2}   {:5}  {:.4e}  {:.4e}  {e:.4}{mark}",
+                    DOF_NAMES[d],
+                    td[d].norm(),
+                    fd[d].norm()
+                );
+                if judged.contains(&d) {
+                    worst = worst.max(e);
+                }
+            }
+        }
+    }
+    println!("worst judged error (* rows): {worst:.4}");
+    assert!(worst < 0.02, "worst {worst}");
+}
+
+/// Calm water at speed `u` for the foil tests that need no waves.
+fn calm(def: &ShipDefinition) -> WaveField {
+    WaveField::new(&SeaState::Calm, &Water::default(), def.speed_m_s, 0.0).unwrap()
+}
+
+/// A rectangular, unswept horizontal wing pivoted at mid-chord (Theodorsen a = 0): its added
+/// pitch inertia is pi rho b^4 / 8 per unit span, and it has no heave-pitch added-mass coupling.
+fn rectangular_midchord() -> Planform {
+    Planform {
+        chord_root_m: 1.0,
+        chord_tip_m: 1.0,
+        sweep_rad: 0.0,
+        pivot_fraction: 0.5,
+        ..Planform::seed_horizontal()
+    }
+}
+
+/// Damped angular frequency of the relative pitch of foil 0 from its first `periods` + 1 upward
+/// zero crossings.
+fn pitch_oscillation_frequency(ship: &mut Ship, dt: f64, periods: usize) -> f64 {
+    let neutral = 0.0;
+    let mut crossings = Vec::new();
+    let mut previous = ship.foil_outputs().unwrap()[0].pitch_relative_rad - neutral;
+    let mut t_prev = ship.time_s();
+    while crossings.len() <= periods {
+        ship.advance(dt).unwrap();
+        let v = ship.foil_outputs().unwrap()[0].pitch_relative_rad - neutral;
+        let t = ship.time_s();
+        if previous < 0.0 && v >= 0.0 {
+            crossings.push(t_prev + (t - t_prev) * previous / (previous - v));
+        }
+        previous = v;
+        t_prev = t;
+    }
+    2.0 * PI * periods as f64 / (crossings[periods] - crossings[0])
+}
+
+fn spring_foil(planform: Planform, options: FoilOptions, spring: SpringPitch) -> ShipFoil {
+    ShipFoil::new(
+        Foil::naca0012(planform, options).unwrap(),
+        [15.0, 0.0, -3.6],
+        FoilPitch::Spring(spring),
+    )
+}
+
+/// Spring foil released from 0.02 rad in still water at zero speed: its pitch oscillates at
+/// sqrt(k / (I_p + I_a)), I_a = pi rho b^4 / 8 span (notes section 3; a rectangular wing
+/// pivoted at mid-chord, so that no added-mass coupling with heave enters). At 10.6 kn,
+/// quasi-steady, the lift at c/4 ahead of the pivot adds the negative stiffness
+/// -pi rho U^2 b^2 chi AR/(AR+2) span and the damping pi rho b^3 U (1 - chi AR/(AR+2)) span / 2:
+/// that single-dof value is printed beside the coupled result (the ship's heave and pitch
+/// response to the foil's force then shifts the frequency; not asserted).
+#[test]
+fn spring_foil_pitch_frequency_in_still_water_matches_the_analytic_value() {
+    let rho = Water::default().density_kg_m3;
+    let planform = rectangular_midchord();
+    let b = 0.5 * planform.chord_root_m;
+    let span = planform.span_m;
+    let i_a = PI * rho * b.powi(4) / 8.0 * span;
+    let inertia = 100.0;
+    let options = quasi_steady_linear();
+    let ar = span / planform.chord_root_m;
+    let k3d = ar / (ar + 2.0);
+    let mut at_rest = f64::NAN;
+    for (speed, stiffness) in [(0.0, 5.0e4), (SEED_SPEED_M_S, 3.0e5)] {
+        let (def, model) = if speed == 0.0 {
+            let def = default_ship(0.0);
+            let model = fitted(&def);
+            (def, model)
+        } else {
+            ship().clone()
+        };
+        let spring = SpringPitch {
+            stiffness_nm_per_rad: stiffness,
+            damping_nm_s_per_rad: 0.0,
+            inertia_kg_m2: inertia,
+            neutral_rad: 0.0,
+        };
+        let opts = TimeDomainOptions {
+            solver_step_s: 0.001,
+            ..TimeDomainOptions::default()
+        };
+        let foil = spring_foil(planform, options, spring);
+        let mut s = Ship::with_foils(&def, &model, calm(&def), opts, vec![foil]).unwrap();
+        let mut state = s.state().to_vec();
+        let n = state.len();
+        // No lag states when quasi-steady: [.., theta_rel, its rate, 5 running integrals].
+        state[n - 7] = 0.02;
+        s.set_state(0.0, &state).unwrap();
+        let total = inertia + i_a;
+        let k_h = PI * rho * speed * speed * b * b * k3d * span;
+        let c_h = PI * rho * b.powi(3) * speed * (1.0 - k3d) * span / 2.0;
+        let omega_n = ((stiffness - k_h) / total).sqrt();
+        let zeta = c_h / (2.0 * total * omega_n);
+        let analytic = omega_n * (1.0 - zeta * zeta).sqrt();
+        let measured =
+            pitch_oscillation_frequency(&mut s, 0.005, if speed == 0.0 { 10 } else { 3 });
+        let e = (measured - analytic) / analytic;
+        println!(
+            "U {speed:5.2} m/s  k {stiffness:.0} N m/rad  I_a {i_a:.2} kg m^2  hydrodynamic stiffness {k_h:.0} N m/rad  \
+             zeta {zeta:.4}  omega single-dof analytic {analytic:.4} rad/s  on the ship {measured:.4}  ({e:+.2e})"
+        );
+        if speed == 0.0 {
+            at_rest = e.abs();
+        }
+    }
+    assert!(at_rest < 1e-4, "{at_rest}");
+}
+
+/// The command mode's actuator: a 0.2 rad step from rest follows the rate limit r until the
+/// first-order law takes over at |error| = r tau, then theta = cmd - r tau e^{-(t - t1)/tau}.
+#[test]
+fn command_pitch_follows_the_rate_limited_first_order_actuator() {
+    let (def, model) = ship();
+    let actuator = PitchActuator {
+        time_constant_s: 0.2,
+        rate_limit_rad_s: 0.5,
+    };
+    let foil = ShipFoil::new(
+        Foil::naca0012(Planform::seed_horizontal(), FoilOptions::default()).unwrap(),
+        [15.0, 0.0, -3.6],
+        FoilPitch::Command(actuator),
+    );
+    let opts = TimeDomainOptions {
+        solver_step_s: 0.001,
+        ..TimeDomainOptions::default()
+    };
+    let mut s = Ship::with_foils(def, model, calm(def), opts, vec![foil]).unwrap();
+    let command = 0.2;
+    s.set_pitch_command(0, command).unwrap();
+    let (r, tau) = (actuator.rate_limit_rad_s, actuator.time_constant_s);
+    let t1 = (command - r * tau) / r;
+    let analytic = |t: f64| {
+        if t <= t1 {
+            r * t
+        } else {
+            command - r * tau * (-(t - t1) / tau).exp()
+        }
+    };
+    let mut worst = 0.0f64;
+    while s.time_s() < 2.0 - 1e-9 {
+        s.advance(0.01).unwrap();
+        let out = s.foil_outputs().unwrap()[0];
+        worst = worst.max((out.pitch_relative_rad - analytic(s.time_s())).abs());
+        assert!(out.pitch_relative_rate_rad_s <= r + 1e-12);
+    }
+    println!("largest pitch error vs the analytic actuator response over 2 s: {worst:.2e} rad");
+    assert!(worst < 1e-5, "{worst}");
+    // A command beyond the limit and a non-finite one are refused, naming the variable.
+    for bad in [0.6, f64::NAN] {
+        let e = s
+            .set_pitch_command(0, bad)
+            .expect_err("must fail")
+            .to_string();
+        assert!(e.contains("foil[1].pitchCommand"), "{e}");
+    }
+    assert!(s.set_pitch_command(1, 0.0).is_err());
+}
