@@ -660,11 +660,12 @@ pub struct FoilOutput {
     pub thrust_span_moment_nm: f64,
     /// Power delivered by the foil's motion to the water: -sum(F_n hd) - M theta_d.
     pub power_input_w: f64,
-    /// Power dissipated by the drag, sum D V_rel (W).
+    /// Power dissipated by the drag: its work on the 3/4-chord relative flow (W).
     pub drag_power_w: f64,
-    /// Power shed into the wake by the lag of the circulation, sum L (w34 - w_eff) (W): in
-    /// harmonic linear motion its mean is Garrick's wake energy, proportional to F - |C|^2
-    /// (C(k) = F + iG); zero when quasi-steady.
+    /// Power shed into the wake by the lag of the circulation: the lift's work on the 3/4-chord
+    /// relative flow, L v_t (w34 - w_eff)/|V_eff| (W). In harmonic linear motion its mean is
+    /// Garrick's wake energy, proportional to F - |C|^2 (C(k) = F + iG); zero when
+    /// quasi-steady.
     pub wake_power_w: f64,
     /// Span-weighted mean effective angle of attack.
     pub angle_of_attack_rad: f64,
@@ -950,8 +951,12 @@ impl Foil {
             out.normal_force_span_moment_nm += normal * strip.span_coordinate_m;
             out.thrust_span_moment_nm += thrust * strip.span_coordinate_m;
             out.power_input_w += power;
-            out.drag_power_w += drag * flow.v_rel;
-            out.wake_power_w += lift * (flow.w34 + flow.w_gust - w_eff);
+            // Work of the lift and drag (along and normal to the effective inflow (v_t, w_eff),
+            // chord axes) on the 3/4-chord relative flow (v_t, w34 + w_gust).
+            let w_flow = flow.w34 + flow.w_gust;
+            let v_eff = v_eff2.sqrt().max(f64::MIN_POSITIVE);
+            out.drag_power_w += drag * (flow.v_t * flow.v_t + w_eff * w_flow) / v_eff;
+            out.wake_power_w += lift * flow.v_t * (w_flow - w_eff) / v_eff;
             out.angle_of_attack_rad += alpha * strip.width_m;
             span_sum += strip.width_m;
             out.strips.push(StripForces {

@@ -362,7 +362,14 @@ impl Ship {
         let coupling = if foils.is_empty() {
             None
         } else {
-            Some(FoilCoupling::new(def, &mass, foils, offset, &waves)?)
+            Some(FoilCoupling::new(
+                def,
+                &mass,
+                foils,
+                offset,
+                &waves,
+                options.solver_step_s,
+            )?)
         };
         let mut state = vec![0.0; offset];
         if let Some(c) = &coupling {

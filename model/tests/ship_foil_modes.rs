@@ -358,3 +358,313 @@ fn command_pitch_follows_the_rate_limited_first_order_actuator() {
     }
     assert!(s.set_pitch_command(1, 0.0).is_err());
 }
+
+/// Long-crested Bretschneider sea, 200 components (the default scenario: SC 5, Hs 5 m, Tp 11 s).
+fn bretschneider(def: &ShipDefinition, hs_m: f64, tp_s: f64, heading_deg: f64) -> WaveField {
+    let sea = SeaState::LongCrested {
+        spectrum: foilhull_model::waves::Spectrum::Bretschneider { hs_m, tp_s },
+        heading_rad: heading_deg.to_radians(),
+        components: 200,
+        seed: 7,
+    };
+    WaveField::new(&sea, &Water::default(), def.speed_m_s, 20.0).unwrap()
+}
+
+/// Mean foil outputs over `window_s` after `settle_s`.
+fn long_run_means(
+    foils: Vec<ShipFoil>,
+    waves: WaveField,
+    settle_s: f64,
+    window_s: f64,
+) -> Vec<foilhull_model::ship::ShipFoilOutput> {
+    long_run_means_with_step(foils, waves, settle_s, window_s, 0.01)
+}
+
+fn long_run_means_with_step(
+    foils: Vec<ShipFoil>,
+    waves: WaveField,
+    settle_s: f64,
+    window_s: f64,
+    solver_step_s: f64,
+) -> Vec<foilhull_model::ship::ShipFoilOutput> {
+    let (def, model) = ship();
+    let opts = TimeDomainOptions {
+        solver_step_s,
+        ..TimeDomainOptions::default()
+    };
+    let mut s = Ship::with_foils(def, model, waves, opts, foils).unwrap();
+    s.advance(settle_s).unwrap();
+    s.reset_foil_averages();
+    let steps = (window_s / 1.0).round() as usize;
+    for _ in 0..steps {
+        s.advance(1.0).unwrap();
+    }
+    s.foil_outputs().unwrap()
+}
+
+/// Power balance of each foil over a long irregular run (issue 4): the power it takes from the
+/// pitch mechanism, from the ship's motion and from the wave's orbital flow equals the thrust
+/// power T U plus the power dissipated by drag and shed into the wake, each side integrated
+/// from its own forces and velocities. Nonlinear foils: stall, free surface, drag, Wagner lag,
+/// in the default scenario's sea (SC 5). What is left is the neglected angular acceleration
+/// of the active rule (it needs the ship's jerk) and the emergence of strips near the surface.
+#[test]
+fn foil_power_balance_over_a_long_irregular_run() {
+    let (def, _) = ship();
+    let u = def.speed_m_s;
+    let (settle, window) = if cfg!(debug_assertions) {
+        (20.0, 40.0)
+    } else {
+        (100.0, 600.0)
+    };
+    let horizontal = LinearWing::seed_horizontal();
+    let wing = |pitch| {
+        ShipFoil::new(
+            Foil::naca0012(Planform::seed_horizontal(), FoilOptions::default()).unwrap(),
+            [horizontal.x_m, horizontal.y_m, horizontal.z_m],
+            pitch,
+        )
+    };
+    let keel = LinearWing::seed_vertical();
+    let active = FoilPitch::Active {
+        w: 0.5,
+        wave_corrected: true,
+    };
+    let spring = FoilPitch::Spring(SpringPitch {
+        stiffness_nm_per_rad: 5.0e4,
+        damping_nm_s_per_rad: 2.0e3,
+        inertia_kg_m2: 100.0,
+        neutral_rad: 0.0,
+    });
+    let cases: Vec<(&str, Vec<ShipFoil>, f64)> = vec![
+        (
+            "horizontal wing, active w = 0.5, 180 deg",
+            vec![wing(active)],
+            180.0,
+        ),
+        (
+            "horizontal wing, fixed, 180 deg",
+            vec![wing(FoilPitch::Fixed { angle_rad: 0.0 })],
+            180.0,
+        ),
+        (
+            "horizontal wing, spring + damper, 180 deg",
+            vec![wing(spring)],
+            180.0,
+        ),
+        (
+            "vertical wing-keel, active w = 0.5, 150 deg",
+            vec![ShipFoil::new(
+                Foil::naca0012(seed_vertical_planform(), FoilOptions::default()).unwrap(),
+                [keel.x_m, keel.y_m, keel.z_m],
+                active,
+            )],
+            150.0,
+        ),
+        (
+            "vertical wing-keel, active, quasi-steady, 150 deg",
+            vec![ShipFoil::new(
+                Foil::naca0012(
+                    seed_vertical_planform(),
+                    FoilOptions {
+                        circulation: Circulation::QuasiSteady,
+                        ..FoilOptions::default()
+                    },
+                )
+                .unwrap(),
+                [keel.x_m, keel.y_m, keel.z_m],
+                active,
+            )],
+            150.0,
+        ),
+    ];
+    let mut worst = 0.0f64;
+    println!("case                                         actuation    ship      wave   | thrust power  dissipated | balance error");
+    for (name, foils, heading) in cases {
+        let out = long_run_means(
+            foils,
+            bretschneider(def, 5.0, 11.0, heading),
+            settle,
+            window,
+        )[0];
+        let input = out.mean_actuation_power_w + out.mean_ship_power_w + out.mean_wave_power_w;
+        let thrust_power = out.mean_thrust_n * u;
+        let output = thrust_power + out.mean_dissipated_power_w;
+        let e = (input - output).abs() / input.abs().max(output.abs());
+        println!(
+            "{name:44} {:9.1} {:9.1} {:9.1} | {thrust_power:9.1} {:11.1} | {e:.4} (W)",
+            out.mean_actuation_power_w,
+            out.mean_ship_power_w,
+            out.mean_wave_power_w,
+            out.mean_dissipated_power_w
+        );
+        worst = worst.max(e);
+    }
+    println!("worst balance error {worst:.4}");
+    assert!(worst < 0.02, "{worst}");
+}
+
+/// Spring foil (the seed's wing, pivot c/4 of the root) in regular head waves at 10.6 kn: it
+/// produces thrust, and as the spring stiffens it tends to the fixed foil (second method:
+/// `FoilPitch::Fixed`). The trend of the mean thrust with the stiffness is printed.
+#[test]
+fn spring_foil_thrust_in_regular_waves_and_its_trend_with_stiffness() {
+    let (def, _) = ship();
+    let omega = omega_for(1.2, def.hull.length_m);
+    let waves = || regular_waves(def, 1.0, omega, PI);
+    let wing = LinearWing::seed_horizontal();
+    let foil = |pitch| {
+        ShipFoil::new(
+            Foil::naca0012(Planform::seed_horizontal(), FoilOptions::default()).unwrap(),
+            [wing.x_m, wing.y_m, wing.z_m],
+            pitch,
+        )
+    };
+    let (settle, window) = if cfg!(debug_assertions) {
+        (30.0, 30.0)
+    } else {
+        (60.0, 120.0)
+    };
+    let fixed = long_run_means(
+        vec![foil(FoilPitch::Fixed { angle_rad: 0.0 })],
+        waves(),
+        settle,
+        window,
+    )[0];
+    println!("fixed foil: mean thrust {:.0} N", fixed.mean_thrust_n);
+    println!("k (N m/rad)   mean thrust (N)   pitch rms proxy |theta| (deg)   harvested (W)");
+    let stiffnesses: &[f64] = if cfg!(debug_assertions) {
+        &[2.0e4, 1.0e7]
+    } else {
+        &[5.0e3, 1.0e4, 2.0e4, 5.0e4, 1.0e5, 1.0e6, 1.0e7, 1.0e8]
+    };
+    let mut stiffest = f64::NAN;
+    for &k in stiffnesses {
+        let spring = FoilPitch::Spring(SpringPitch {
+            stiffness_nm_per_rad: k,
+            damping_nm_s_per_rad: 1.0e3,
+            inertia_kg_m2: 100.0,
+            neutral_rad: 0.0,
+        });
+        // RK4 needs omega h well inside its stability limit: h <= 1/omega of the spring.
+        let omega = (k / (100.0 + 143.0)).sqrt();
+        let h = (1.0 / omega).min(0.01);
+        let out = long_run_means_with_step(vec![foil(spring)], waves(), settle, window, h)[0];
+        println!(
+            "{k:11.0}   {:15.0}   {:29.2}   {:13.1}",
+            out.mean_thrust_n,
+            out.pitch_relative_rad.abs().to_degrees(),
+            -out.mean_actuation_power_w
+        );
+        assert!(out.mean_thrust_n > 0.0, "k = {k}: {}", out.mean_thrust_n);
+        stiffest = out.mean_thrust_n;
+    }
+    let e = (stiffest - fixed.mean_thrust_n).abs() / fixed.mean_thrust_n;
+    println!("stiffest spring vs fixed foil: {e:.2e}");
+    assert!(e < 0.01, "{e}");
+}
+
+#[test]
+fn bad_spring_and_command_foils_are_rejected_with_their_names() {
+    let (def, model) = ship();
+    let err = |pitch| {
+        let foil = ShipFoil::new(
+            Foil::naca0012(Planform::seed_horizontal(), FoilOptions::default()).unwrap(),
+            [15.0, 0.0, -3.6],
+            pitch,
+        );
+        Ship::with_foils(
+            def,
+            model,
+            calm(def),
+            TimeDomainOptions::default(),
+            vec![foil],
+        )
+        .expect_err("must fail")
+        .to_string()
+    };
+    let spring = SpringPitch {
+        stiffness_nm_per_rad: 5.0e4,
+        damping_nm_s_per_rad: 0.0,
+        inertia_kg_m2: 100.0,
+        neutral_rad: 0.0,
+    };
+    for (bad, name) in [
+        (
+            SpringPitch {
+                stiffness_nm_per_rad: 0.0,
+                ..spring
+            },
+            "springStiffness",
+        ),
+        (
+            SpringPitch {
+                stiffness_nm_per_rad: f64::NAN,
+                ..spring
+            },
+            "springStiffness",
+        ),
+        // Too stiff for the 0.01 s solver step (omega h > 2).
+        (
+            SpringPitch {
+                stiffness_nm_per_rad: 1.0e8,
+                ..spring
+            },
+            "springStiffness",
+        ),
+        (
+            SpringPitch {
+                damping_nm_s_per_rad: -1.0,
+                ..spring
+            },
+            "pitchDamping",
+        ),
+        (
+            SpringPitch {
+                inertia_kg_m2: f64::INFINITY,
+                ..spring
+            },
+            "pitchInertia",
+        ),
+        (
+            SpringPitch {
+                neutral_rad: 0.7,
+                ..spring
+            },
+            "neutralPitch",
+        ),
+    ] {
+        let e = err(FoilPitch::Spring(bad));
+        assert!(e.contains(&format!("foil[1].{name}")), "{e}");
+    }
+    let actuator = PitchActuator {
+        time_constant_s: 0.2,
+        rate_limit_rad_s: 0.5,
+    };
+    for (bad, name) in [
+        (
+            PitchActuator {
+                time_constant_s: 0.0,
+                ..actuator
+            },
+            "actuatorTimeConstant",
+        ),
+        (
+            PitchActuator {
+                rate_limit_rad_s: -1.0,
+                ..actuator
+            },
+            "pitchRateLimit",
+        ),
+        (
+            PitchActuator {
+                rate_limit_rad_s: f64::NAN,
+                ..actuator
+            },
+            "pitchRateLimit",
+        ),
+    ] {
+        let e = err(FoilPitch::Command(bad));
+        assert!(e.contains(&format!("foil[1].{name}")), "{e}");
+    }
+}

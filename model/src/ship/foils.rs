@@ -234,7 +234,10 @@ struct FoilEvaluation {
 
 /// Wave at the strips and at the active rule's reference point of one foil.
 struct FoilWaves {
+    /// Relative inflow seen by each strip (the x velocity: wave minus the strip's surge).
     strips: Vec<crate::foil::StripWave>,
+    /// The wave's own x orbital velocity at each strip (for the wave power).
+    wave_velocity_x: Vec<f64>,
     reference_normal_velocity: f64,
     reference_normal_acceleration: f64,
 }
@@ -253,6 +256,7 @@ impl FoilCoupling {
         foils: Vec<ShipFoil>,
         first_offset: usize,
         waves: &WaveField,
+        solver_step_s: f64,
     ) -> Result<Self> {
         let (xg, zg) = (def.hull.mass.xg_m, def.hull.mass.zg_m);
         let mut foil_mass = Matrix4::zeros();
@@ -260,6 +264,7 @@ impl FoilCoupling {
         let mut offset = first_offset;
         for (i, f) in foils.into_iter().enumerate() {
             validate_ship_foil(&f, def, i + 1)?;
+            check_spring_step(&f, i + 1, solver_step_s)?;
             let [xp, yp, zp] = f.pivot_m;
             let (x, z) = (xp - xg, zp - zg);
             add_foil_mass(&mut foil_mass, &f, x, z);
@@ -429,6 +434,29 @@ fn validate_ship_foil(f: &ShipFoil, def: &ShipDefinition, number: usize) -> Resu
     Ok(())
 }
 
+/// RK4 resolves a spring foil's pitch oscillation only if omega h stays well inside its
+/// stability limit (2.8 for an undamped oscillator): omega = sqrt(k / (I_p + I_a)), h the
+/// solver step; refuse omega h > 2 rather than integrate a blow-up.
+fn check_spring_step(f: &ShipFoil, number: usize, solver_step_s: f64) -> Result<()> {
+    let FoilPitch::Spring(sp) = f.pitch else {
+        return Ok(());
+    };
+    let inertia = sp.inertia_kg_m2 + f.foil.added_mass().pitch_kg_m2;
+    let omega = (sp.stiffness_nm_per_rad / inertia).sqrt();
+    if omega * solver_step_s > 2.0 {
+        return Err(crate::error::invalid(
+            &format!("foil[{number}].springStiffness"),
+            sp.stiffness_nm_per_rad,
+            &format!(
+                "its pitch natural frequency {omega:.1} rad/s needs solver.step <= {:.2e} s \
+                 (now {solver_step_s} s)",
+                2.0 / omega
+            ),
+        ));
+    }
+    Ok(())
+}
+
 impl AttachedFoil {
     fn vertical(&self) -> bool {
         self.foil.vertical()
@@ -446,17 +474,16 @@ impl AttachedFoil {
 
     /// Wave kinematics at the strips' pitch-axis points and at the reference point (mean
     /// positions in the ship frame, linear), with the submergence below the instantaneous
-    /// surface.
+    /// surface. The strip's axial inflow also carries its fore-aft velocity from the ship's
+    /// pitch, (z - zG) pitch rate.
     fn waves(&self, waves: &WaveField, wt: &crate::waves::WaveTime, y: &[f64]) -> FoilWaves {
         let [_, yp, zp] = self.foil.pivot_m;
         let vertical = self.vertical();
         // The foil normal: ship y for a vertical foil, z for a horizontal one.
         let n_axis = if vertical { 1 } else { 2 };
-        let strips = self
-            .foil
-            .foil
-            .geometry
-            .strips
+        let strips = &self.foil.foil.geometry.strips;
+        let mut wave_velocity_x = Vec::with_capacity(strips.len());
+        let strips = strips
             .iter()
             .zip(&self.strip_probes)
             .map(|(st, probe)| {
@@ -465,8 +492,10 @@ impl AttachedFoil {
                 let (ys, zs) = if vertical { (yp, zp + s) } else { (yp + s, zp) };
                 let z_now =
                     zs + crate::dof::vertical_displacement(y[1], y[2], y[3], self.x_rel_g, ys);
+                let surge = (self.z_rel_g + zs - zp) * y[7];
+                wave_velocity_x.push(k.velocity_m_s[0]);
                 crate::foil::StripWave {
-                    velocity_x_m_s: k.velocity_m_s[0],
+                    velocity_x_m_s: k.velocity_m_s[0] - surge,
                     velocity_n_m_s: k.velocity_m_s[n_axis],
                     acceleration_n_m_s2: k.acceleration_m_s2[n_axis],
                     submergence_m: k.elevation_m - z_now,
@@ -476,6 +505,7 @@ impl AttachedFoil {
         let k = waves.probe_kinematics(&self.reference_probe, wt);
         FoilWaves {
             strips,
+            wave_velocity_x,
             reference_normal_velocity: k.velocity_m_s[n_axis],
             reference_normal_acceleration: k.acceleration_m_s2[n_axis],
         }
@@ -644,7 +674,8 @@ impl AttachedFoil {
             .strips
             .iter()
             .zip(&waves.strips)
-            .map(|(s, w)| s.normal_force_n * w.velocity_n_m_s + s.thrust_n * w.velocity_x_m_s)
+            .zip(&waves.wave_velocity_x)
+            .map(|((s, w), u_w)| s.normal_force_n * w.velocity_n_m_s + s.thrust_n * u_w)
             .sum();
         Ok(FoilEvaluation {
             pitch_relative: pitch.relative,
