@@ -10,11 +10,13 @@
 //! displacement x_j: its state w then yields K0 * x = c^T w, K0 * xd = c^T A w + c^T b x_j and
 //! (K0/s) * x = c^T A^{-1} w, so one realisation serves all three terms.
 //!
-//! Foils (`Ship::with_foils`, issue 4): horizontal foils attached at a pivot, pitch fixed or
-//! by the active rule relative to the hull; their lag states and running integrals (thrust,
-//! actuation, ship and wave work) join the RK4 state after the memory states; their forces act
-//! on sway, heave, roll and pitch by virtual work, their normal added mass on the left-hand side
-//! (see the foil section below). A ship without foils runs exactly the code it ran before.
+//! Foils (`Ship::with_foils`, issue 4; module `foils`): horizontal (heave/pitch driven) and
+//! vertical (sway/roll driven) foils attached at a pivot, pitch fixed, by the active rule,
+//! on a torsion spring (its own degree of freedom) or commanded through a rate-limited
+//! actuator; their lag states, pitch states and running integrals (thrust, actuation, ship,
+//! wave and dissipated work) join the RK4 state after the memory states; their forces act on
+//! sway, heave, roll and pitch by virtual work, their normal added mass on the left-hand side.
+//! A ship without foils runs exactly the code it ran before.
 
 use crate::dof::{HEAVE, PITCH, ROLL, SHIP_DOFS};
 use crate::error::{ModelError, Result};

@@ -532,7 +532,7 @@ fn spring_foil_thrust_in_regular_waves_and_its_trend_with_stiffness() {
         window,
     )[0];
     println!("fixed foil: mean thrust {:.0} N", fixed.mean_thrust_n);
-    println!("k (N m/rad)   mean thrust (N)   pitch rms proxy |theta| (deg)   harvested (W)");
+    println!("k (N m/rad)   mean thrust (N)   |theta_rel| at the end (deg)   harvested (W)");
     let stiffnesses: &[f64] = if cfg!(debug_assertions) {
         &[2.0e4, 1.0e7]
     } else {
