@@ -132,8 +132,7 @@ fn foil_output(
         FoilOut::Thrust => f.thrust_n,
         FoilOut::Lift => f.lift_n,
         FoilOut::VerticalForce => f.vertical_force_n,
-        // Horizontal foils only so far: no side force.
-        FoilOut::SideForce => 0.0,
+        FoilOut::SideForce => f.side_force_n,
         FoilOut::RollMoment => f.generalized_force[2],
         FoilOut::AngleOfAttack => f.angle_of_attack_rad,
         FoilOut::PitchAngle => f.pitch_relative_rad,
@@ -142,6 +141,11 @@ fn foil_output(
         FoilOut::ActuationPower => f.actuation_power_w,
         FoilOut::MeanThrust => f.mean_thrust_n,
         FoilOut::MeanActuationPower => f.mean_actuation_power_w,
+        FoilOut::PitchRate => f.pitch_relative_rate_rad_s,
+        FoilOut::ShipPower => f.ship_power_w,
+        FoilOut::WavePower => f.wave_power_w,
+        FoilOut::MeanShipPower => f.mean_ship_power_w,
+        FoilOut::MeanWavePower => f.mean_wave_power_w,
     })
 }
 

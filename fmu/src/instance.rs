@@ -16,7 +16,9 @@
 
 use crate::simulation::{self, Built, Simulation};
 use crate::{fmi2ComponentEnvironment, fmi2Status, Logger};
-use foilhull_model_description::{variables, Causality, Key, Start, Variability, LOG_CATEGORIES};
+use foilhull_model_description::{
+    variables, Causality, Key, Start, Variability, FOIL_SLOTS, LOG_CATEGORIES,
+};
 use std::ffi::CString;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -111,6 +113,11 @@ impl ParameterStore {
     /// Position (x, y) in the ship frame of wave probe `i` (0-based).
     pub fn probe_position(&self, i: usize) -> (f64, f64) {
         (self.real(Key::ProbeX(i)), self.real(Key::ProbeY(i)))
+    }
+
+    /// The pitch command input of every foil slot (rad, relative to the hull).
+    pub fn pitch_commands(&self) -> [f64; FOIL_SLOTS] {
+        std::array::from_fn(|slot| self.real(Key::FoilPitchCommand(slot)))
     }
 
     /// The tunable viscous roll damping ratio.
@@ -468,6 +475,7 @@ impl Instance {
     pub fn apply_inputs(&mut self) -> Result<(), String> {
         let force = self.core.values.external_force();
         let zeta = self.core.values.roll_damping_ratio();
+        let commands = self.core.values.pitch_commands();
         if let Some(sim) = self.core.simulation.as_mut() {
             sim.ship
                 .set_external_force(force)
@@ -475,6 +483,7 @@ impl Instance {
             sim.ship
                 .set_roll_damping_ratio(zeta)
                 .map_err(|e| e.to_string())?;
+            sim.set_pitch_commands(&commands)?;
         }
         Ok(())
     }

@@ -896,9 +896,14 @@ fn simulation_step(inst: &mut Instance, t: f64, h: f64) -> Status {
             );
         }
     }
+    // The pitch commands of the enabled foils (pitchMode 3) for this step.
+    let commands = inst.core.values.pitch_commands();
     let Some(sim) = inst.core.simulation.as_mut() else {
         return inst.fail(F, "no simulation in StepComplete");
     };
+    if let Err(e) = sim.set_pitch_commands(&commands) {
+        return inst.reject(F, &e);
+    }
     let before_time = sim.ship.time_s();
     let before = sim.ship.state().to_vec();
     match sim.ship.advance(h) {

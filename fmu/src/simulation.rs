@@ -14,12 +14,13 @@
 
 use crate::instance::{ParameterStore, Value};
 use foilhull_model::dof::SHIP_DOFS;
-use foilhull_model::foil::{Arrangement, Foil, FoilOptions, Planform};
+use foilhull_model::foil::{Arrangement, Circulation, DynamicStall, Foil, FoilOptions, Planform};
 use foilhull_model::frequency_domain::natural_frequency;
 use foilhull_model::hull::Hull;
 use foilhull_model::radiation::fit_database;
+use foilhull_model::ship::MAX_FOIL_PITCH_RAD;
 use foilhull_model::ship::{radiation_fit_options, Ship, ShipDefinition, TimeDomainOptions};
-use foilhull_model::ship::{FoilPitch, ShipFoil};
+use foilhull_model::ship::{FoilPitch, PitchActuator, ShipFoil, SpringPitch};
 use foilhull_model::strip::{hydro_database, StripOptions};
 use foilhull_model::water::Water;
 use foilhull_model::waves::{SeaState, Spectrum, WaveField};
@@ -63,6 +64,27 @@ impl Simulation {
         let ship = built.initial_ship.clone();
         Self { built, ship }
     }
+
+    /// Passes the pitch command of every enabled foil slot (`foil[n].pitchCommand`, rad) to
+    /// its ship foil (used by pitchMode 3 from the next step). A NaN or |command| above
+    /// `MAX_FOIL_PITCH_RAD` is an error naming the variable (the table's bounds already
+    /// refuse such a value when it is set).
+    pub fn set_pitch_commands(&mut self, commands: &[f64; FOIL_SLOTS]) -> Result<(), String> {
+        for (slot, (index, command)) in self.built.foil_slots.iter().zip(commands).enumerate() {
+            let Some(index) = *index else { continue };
+            let n = slot + 1;
+            if command.is_nan() || command.abs() > MAX_FOIL_PITCH_RAD {
+                return Err(format!(
+                    "foil[{n}].pitchCommand = {command} rad rejected: outside \
+                     [-{MAX_FOIL_PITCH_RAD}, {MAX_FOIL_PITCH_RAD}]"
+                ));
+            }
+            self.ship
+                .set_pitch_command(index, *command)
+                .map_err(|e| format!("foil[{n}].pitchCommand = {command} rejected: {e}"))?;
+        }
+        Ok(())
+    }
 }
 
 fn real(p: &ParameterStore, key: Key) -> f64 {
@@ -90,39 +112,79 @@ fn boolean(p: &ParameterStore, key: Key) -> bool {
     matches!(p.get_by_key(key), Some(Value::Boolean(true)))
 }
 
-/// The ship foil of slot `slot` (0-based; `foil[slot + 1]` in the FMU) from its parameters.
-/// Only horizontal foils with fixed or active pitch are supported by the ship so far.
-pub fn ship_foil(p: &ParameterStore, slot: usize) -> Result<ShipFoil, String> {
+/// The pitch mode of slot `slot` from `foil[n].pitchMode` and the parameters it uses.
+fn foil_pitch(p: &ParameterStore, slot: usize) -> Result<FoilPitch, String> {
+    let n = slot + 1;
+    let r = |which| real(p, Key::FoilParameter(slot, which));
+    let neutral = r(FoilParam::NeutralPitch);
+    match integer(p, Key::FoilParameter(slot, FoilParam::PitchMode)) {
+        0 => Ok(FoilPitch::Fixed { angle_rad: neutral }),
+        1 => Ok(FoilPitch::Active {
+            w: r(FoilParam::W),
+            wave_corrected: boolean(p, Key::FoilParameter(slot, FoilParam::WaveCorrected)),
+        }),
+        2 => {
+            let stiffness = r(FoilParam::SpringStiffness);
+            // The table admits 0 (unused by the other modes); the spring needs k > 0.
+            if !(stiffness > 0.0 && stiffness.is_finite()) {
+                return Err(format!(
+                    "foil[{n}].springStiffness = {stiffness} must be > 0 with \
+                     foil[{n}].pitchMode = 2 (torsion spring)"
+                ));
+            }
+            Ok(FoilPitch::Spring(SpringPitch {
+                stiffness_nm_per_rad: stiffness,
+                damping_nm_s_per_rad: r(FoilParam::PitchDamping),
+                inertia_kg_m2: r(FoilParam::PitchInertia),
+                neutral_rad: neutral,
+            }))
+        }
+        3 => Ok(FoilPitch::Command(PitchActuator {
+            time_constant_s: r(FoilParam::ActuatorTimeConstant),
+            rate_limit_rad_s: r(FoilParam::PitchRateLimit),
+        })),
+        m => Err(format!("foil[{n}].pitchMode = {m} is unknown (0..3)")),
+    }
+}
+
+/// The foil options of slot `slot` from its Booleans and chi, in water of `density_kg_m3`.
+fn foil_options(p: &ParameterStore, slot: usize, density_kg_m3: f64) -> FoilOptions {
+    let b = |which| boolean(p, Key::FoilParameter(slot, which));
+    FoilOptions {
+        chi: real(p, Key::FoilParameter(slot, FoilParam::Chi)),
+        circulation: if b(FoilParam::Unsteady) {
+            Circulation::Unsteady
+        } else {
+            Circulation::QuasiSteady
+        },
+        stall: b(FoilParam::Stall),
+        dynamic_stall: if b(FoilParam::DynamicStall) {
+            DynamicStall::Oye {
+                tau: OYE_TAU_REDUCED_TIME,
+            }
+        } else {
+            DynamicStall::Off
+        },
+        free_surface: b(FoilParam::FreeSurface),
+        density_kg_m3,
+        ..FoilOptions::default()
+    }
+}
+
+/// Time constant of the Oye dynamic-stall option in reduced time (HGM / AeroDyn T_f0 = 3).
+pub const OYE_TAU_REDUCED_TIME: f64 = 3.0;
+
+/// The ship foil of slot `slot` (0-based; `foil[slot + 1]` in the FMU) from its parameters,
+/// in water of `density_kg_m3`. Errors name the variable (`foil[n].<name>`).
+pub fn ship_foil(p: &ParameterStore, slot: usize, density_kg_m3: f64) -> Result<ShipFoil, String> {
     let n = slot + 1;
     let r = |which| real(p, Key::FoilParameter(slot, which));
     let arrangement = match integer(p, Key::FoilParameter(slot, FoilParam::Arrangement)) {
         0 => Arrangement::Horizontal,
-        1 => {
-            return Err(format!(
-                "foil[{n}].arrangement = 1 (vertical) is not yet supported by the ship model \
-                 (disable foil[{n}] or make it horizontal)"
-            ))
-        }
+        1 => Arrangement::Vertical,
         a => return Err(format!("foil[{n}].arrangement = {a} is unknown (0 or 1)")),
     };
-    let pitch = match integer(p, Key::FoilParameter(slot, FoilParam::PitchMode)) {
-        0 => FoilPitch::Fixed { angle_rad: 0.0 },
-        1 => FoilPitch::Active {
-            w: r(FoilParam::W),
-            wave_corrected: true,
-        },
-        m @ (2 | 3) => {
-            let what = if m == 2 {
-                "torsion spring"
-            } else {
-                "pitch command"
-            };
-            return Err(format!(
-                "foil[{n}].pitchMode = {m} ({what}) is not yet supported (use 0 fixed or 1 active)"
-            ));
-        }
-        m => return Err(format!("foil[{n}].pitchMode = {m} is unknown (0..3)")),
-    };
+    let pitch = foil_pitch(p, slot)?;
     let planform = Planform {
         arrangement,
         span_m: r(FoilParam::Span),
@@ -132,10 +194,7 @@ pub fn ship_foil(p: &ParameterStore, slot: usize) -> Result<ShipFoil, String> {
         pivot_fraction: r(FoilParam::Pivot),
         ..Planform::seed_horizontal()
     };
-    let options = FoilOptions {
-        chi: r(FoilParam::Chi),
-        ..FoilOptions::default()
-    };
+    let options = foil_options(p, slot, density_kg_m3);
     let foil = Foil::naca0012(planform, options).map_err(|e| format!("foil[{n}]: {e}"))?;
     let pivot_m = [r(FoilParam::X), r(FoilParam::Y), r(FoilParam::Z)];
     Ok(ShipFoil::new(foil, pivot_m, pitch))
@@ -144,16 +203,34 @@ pub fn ship_foil(p: &ParameterStore, slot: usize) -> Result<ShipFoil, String> {
 /// The enabled foils and, per slot, the index of its foil among them.
 pub fn ship_foils(
     p: &ParameterStore,
+    density_kg_m3: f64,
 ) -> Result<(Vec<ShipFoil>, [Option<usize>; FOIL_SLOTS]), String> {
     let mut foils = Vec::new();
     let mut slots = [None; FOIL_SLOTS];
     for (slot, index) in slots.iter_mut().enumerate() {
         if boolean(p, Key::FoilParameter(slot, FoilParam::Enabled)) {
             *index = Some(foils.len());
-            foils.push(ship_foil(p, slot)?);
+            foils.push(ship_foil(p, slot, density_kg_m3)?);
         }
     }
     Ok((foils, slots))
+}
+
+/// The model numbers the ship's foils among the enabled ones (`foil[k]`, k = 1..): when that
+/// differs from the FMU's slot numbers, a note giving the correspondence for error messages.
+fn foil_numbering_note(slots: &[Option<usize>; FOIL_SLOTS]) -> String {
+    let pairs: Vec<String> = slots
+        .iter()
+        .enumerate()
+        .filter_map(|(slot, index)| index.map(|i| (slot, i)))
+        .filter(|(slot, i)| slot != i)
+        .map(|(slot, i)| format!("the ship's foil[{}] is the FMU's foil[{}]", i + 1, slot + 1))
+        .collect();
+    if pairs.is_empty() {
+        String::new()
+    } else {
+        format!(" ({})", pairs.join(", "))
+    }
 }
 
 /// The hull of a preset name.
@@ -277,9 +354,9 @@ pub fn build(parameters: &ParameterStore, resources: Option<&Path>) -> Result<Bu
         solver_step_s: real(parameters, Key::SolverStep),
         ..TimeDomainOptions::default()
     };
-    let (foils, foil_slots) = ship_foils(parameters)?;
-    let initial_ship =
-        Ship::with_foils(&def, &radiation, waves, options, foils).map_err(|e| e.to_string())?;
+    let (foils, foil_slots) = ship_foils(parameters, def.water.density_kg_m3)?;
+    let initial_ship = Ship::with_foils(&def, &radiation, waves, options, foils)
+        .map_err(|e| format!("{e}{}", foil_numbering_note(&foil_slots)))?;
     Ok(Built {
         parameters: parameters.clone(),
         calculated: Calculated {
@@ -432,6 +509,23 @@ mod tests {
         assert_eq!(
             database_path("/abs/ship", None).unwrap(),
             PathBuf::from("/abs/ship")
+        );
+    }
+
+    #[test]
+    fn the_foil_numbering_note_maps_ship_foils_to_slots() {
+        assert_eq!(foil_numbering_note(&[Some(0), Some(1), None, None]), "");
+        assert_eq!(
+            foil_numbering_note(&[None, Some(0), None, Some(1)]),
+            " (the ship's foil[1] is the FMU's foil[2], the ship's foil[2] is the FMU's foil[4])"
+        );
+    }
+
+    #[test]
+    fn the_tables_pitch_bounds_are_the_models() {
+        assert_eq!(
+            foilhull_model_description::MAX_FOIL_PITCH_RAD,
+            MAX_FOIL_PITCH_RAD
         );
     }
 

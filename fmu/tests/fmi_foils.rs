@@ -1,10 +1,14 @@
 //! The foils of the FMU (DESIGN.md contract foil[1]..foil[4]; release only, like
-//! fmi_physics): validation of the foil parameters naming the variable, the pitch modes and
-//! arrangements not yet supported, and the default scenario's wing (finite outputs, the sum
-//! foils.totalThrust, zeros of disabled slots, positive mean thrust in the default sea).
+//! fmi_physics): validation of every foil parameter and of the pitch command naming the
+//! variable; every arrangement and pitch mode through the C API: the default scenario's wing
+//! (finite outputs, foils.totalThrust, zeros of disabled slots, positive mean thrust), the
+//! seed's vertical wing-keel in oblique and beam seas against the bare ship's roll, the
+//! commanded pitch against the analytic rate-limited first-order actuator, the spring foil in
+//! waves, the option switches, and FMU states with pitch commands.
 mod common;
 use common::*;
 use foilhull_fmu::*;
+use std::ptr::null_mut;
 
 /// Sets a Real and expects a rejection whose log names the variable.
 fn rejects(fmu: &Fmu, name: &str, value: f64) {
@@ -30,13 +34,31 @@ fn foil_parameters_reject_nan_and_out_of_range_values_naming_the_variable() {
             "pivot",
             "w",
             "chi",
+            "springStiffness",
+            "pitchInertia",
+            "pitchDamping",
+            "neutralPitch",
+            "pitchRateLimit",
+            "actuatorTimeConstant",
+            "pitchCommand",
         ] {
             rejects(&fmu, &n(f), f64::NAN);
             rejects(&fmu, &n(f), f64::INFINITY);
+            rejects(&fmu, &n(f), f64::NEG_INFINITY);
         }
-        for f in ["span", "chordRoot", "chordTip"] {
+        for f in [
+            "span",
+            "chordRoot",
+            "chordTip",
+            "pitchRateLimit",
+            "actuatorTimeConstant",
+        ] {
             rejects(&fmu, &n(f), -1.0);
             rejects(&fmu, &n(f), 0.0);
+        }
+        for f in ["springStiffness", "pitchInertia", "pitchDamping"] {
+            rejects(&fmu, &n(f), -1.0);
+            rejects(&fmu, &n(f), -1e-9);
         }
         rejects(&fmu, &n("pivot"), -0.01);
         rejects(&fmu, &n("pivot"), 1.01);
@@ -46,8 +68,13 @@ fn foil_parameters_reject_nan_and_out_of_range_values_naming_the_variable() {
         rejects(&fmu, &n("chi"), 2.01);
         rejects(&fmu, &n("sweep"), 61f64.to_radians());
         rejects(&fmu, &n("sweep"), -61f64.to_radians());
-        rejects(&fmu, &n("springStiffness"), -1.0);
-        rejects(&fmu, &n("pitchCommand"), f64::NAN);
+        // Fixed and neutral angles and commands: |theta| <= 0.5 rad (the model's limit).
+        for f in ["neutralPitch", "pitchCommand"] {
+            rejects(&fmu, &n(f), 0.5001);
+            rejects(&fmu, &n(f), -0.5001);
+            assert_eq!(fmu.set_real(&n(f), 0.5), fmi2OK);
+            assert_eq!(fmu.set_real(&n(f), -0.5), fmi2OK);
+        }
         for (f, bad) in [("pitchMode", 4), ("pitchMode", -1), ("arrangement", 2)] {
             fmu.log.clear();
             assert_eq!(fmu.set_integer(&n(f), bad), fmi2Error);
@@ -57,38 +84,51 @@ fn foil_parameters_reject_nan_and_out_of_range_values_naming_the_variable() {
         assert_eq!(fmu.set_real(&n("pivot"), 1.0), fmi2OK);
         assert_eq!(fmu.set_real(&n("w"), 0.0), fmi2OK);
         assert_eq!(fmu.set_real(&n("chi"), 2.0), fmi2OK);
+        assert_eq!(fmu.set_real(&n("pitchDamping"), 0.0), fmi2OK);
+        assert_eq!(fmu.set_real(&n("pitchInertia"), 0.0), fmi2OK);
     }
 }
 
 #[test]
-fn unsupported_pitch_modes_and_vertical_foils_fail_initialisation_naming_the_variable() {
-    for (slot, name, value, needle) in [
-        (1, "foil[1].pitchMode", 2, "foil[1].pitchMode = 2"),
-        (1, "foil[1].pitchMode", 3, "foil[1].pitchMode = 3"),
-        (3, "foil[3].pitchMode", 2, "foil[3].pitchMode = 2"),
-        (2, "foil[2].arrangement", 1, "foil[2].arrangement = 1"),
-    ] {
-        let fmu = Fmu::new("m");
-        assert_eq!(
-            fmu.set_boolean(&format!("foil[{slot}].enabled"), true),
-            fmi2OK
-        );
-        assert_eq!(fmu.set_integer(name, value), fmi2OK);
+fn a_spring_foil_without_stiffness_fails_initialisation_naming_the_variable() {
+    for slot in [1, 3] {
+        let fmu = Fmu::new("k");
+        let n = |f: &str| format!("foil[{slot}].{f}");
+        assert_eq!(fmu.set_boolean(&n("enabled"), true), fmi2OK);
+        assert_eq!(fmu.set_integer(&n("pitchMode"), 2), fmi2OK);
+        assert_eq!(fmu.set_real(&n("springStiffness"), 0.0), fmi2OK);
         assert_eq!(fmu.setup(0.0, None), fmi2OK);
         assert_eq!(fmu.enter(), fmi2OK);
-        assert_eq!(fmu.exit(), fmi2Error, "{name} = {value}");
+        assert_eq!(fmu.exit(), fmi2Error);
         assert!(
-            fmu.log.contains(needle) && fmu.log.contains("not yet supported"),
+            fmu.log
+                .contains(&format!("{} = 0 must be > 0", n("springStiffness"))),
             "{:?}",
             fmu.log.all()
         );
     }
-    // On a disabled foil the modes are accepted (and unused), and so is foil[2]'s default
-    // vertical arrangement.
+    // A zero stiffness is fine for the other modes, and on a disabled spring foil.
     let fmu = Fmu::new("d");
-    assert_eq!(fmu.set_integer("foil[4].pitchMode", 3), fmi2OK);
-    assert_eq!(fmu.set_real("foil[4].springStiffness", 1e4), fmi2OK);
+    assert_eq!(fmu.set_real("foil[1].springStiffness", 0.0), fmi2OK);
+    assert_eq!(fmu.set_integer("foil[4].pitchMode", 2), fmi2OK);
+    assert_eq!(fmu.set_real("foil[4].springStiffness", 0.0), fmi2OK);
     fmu.init();
+}
+
+#[test]
+fn pitch_command_out_of_range_is_an_error_in_step_complete_and_the_step_goes_on() {
+    let fmu = Fmu::new("c");
+    assert_eq!(fmu.set_real("wave.Hs", 1.0), fmi2OK);
+    assert_eq!(fmu.set_integer("foil[1].pitchMode", 3), fmi2OK);
+    fmu.init();
+    assert_eq!(fmu.set_real("foil[1].pitchCommand", 0.1), fmi2OK);
+    assert_eq!(fmu.step(0.0, 0.05), fmi2OK, "{:?}", fmu.log.all());
+    for bad in [f64::NAN, 0.6, -0.6] {
+        rejects(&fmu, "foil[1].pitchCommand", bad);
+    }
+    // The rejected values left the command unchanged: the instance goes on.
+    assert_eq!(fmu.step(0.05, 0.05), fmi2OK, "{:?}", fmu.log.all());
+    assert!(fmu.get_real("foil[1].pitchAngle") > 0.0);
 }
 
 #[test]
@@ -118,8 +158,14 @@ fn the_default_wing_runs_with_finite_outputs_and_positive_mean_thrust() {
                 "thrust",
                 "lift",
                 "verticalForce",
+                "sideForce",
                 "angleOfAttack",
                 "actuationPower",
+                "pitchRate",
+                "shipPower",
+                "wavePower",
+                "meanShipPower",
+                "meanWavePower",
             ] {
                 assert_eq!(fmu.get_real(&format!("foil[{slot}].{f}")), 0.0);
             }
@@ -129,13 +175,349 @@ fn the_default_wing_runs_with_finite_outputs_and_positive_mean_thrust() {
     let power = fmu.get_real("foil[1].meanActuationPower");
     let motion = fmu.get_real("foil[1].verticalMotion");
     println!(
-        "after {t_end} s: mean thrust {:.2} kN, mean actuation power {:.2} kW, peak |AoA| \
-         {:.1} deg, pivot motion now {motion:.3} m",
+        "after {t_end} s: mean thrust {:.2} kN, mean actuation power {:.2} kW, mean ship power \
+         {:.2} kW, mean wave power {:.2} kW, peak |AoA| {:.1} deg, pivot motion now {motion:.3} m",
         mean / 1e3,
         power / 1e3,
+        fmu.get_real("foil[1].meanShipPower") / 1e3,
+        fmu.get_real("foil[1].meanWavePower") / 1e3,
         max_aoa.to_degrees()
     );
     assert!(mean > 0.0, "mean thrust {mean} N");
     // A horizontal wing has no side force.
     assert_eq!(fmu.get_real("foil[1].sideForce"), 0.0);
+}
+
+/// Root mean square of `x`.
+fn rms(x: &[f64]) -> f64 {
+    (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt()
+}
+
+/// Runs `fmu` (initialised) to `t_end` by 0.05 s, checking every Real output is finite, and
+/// returns the series of `names` after `from` s.
+fn series(fmu: &Fmu, t_end: f64, from: f64, names: &[&str]) -> Vec<Vec<f64>> {
+    let h = 0.05;
+    let refs = output_refs();
+    let wanted: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+    let mut out = vec![Vec::new(); names.len()];
+    let n = (t_end / h).round() as usize;
+    for k in 0..n {
+        let t = k as f64 * h;
+        assert_eq!(fmu.step(t, h), fmi2OK, "t = {t}: {:?}", fmu.log.all());
+        let all = fmu.get_reals(&refs);
+        assert!(all.iter().all(|v| v.is_finite()), "t = {}", t + h);
+        if t + h > from {
+            for (o, v) in out.iter_mut().zip(fmu.get_reals(&wanted)) {
+                o.push(v);
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn the_vertical_wing_keel_gives_thrust_side_force_and_an_anti_roll_moment() {
+    // foil[2]'s defaults are the seed's vertical wing-keel (midship, root 2.8 m below the
+    // waterline, span 6 m, chords 1 / 0.5 m, sweep 1.6 deg, pivot c/3, active w = 0.5),
+    // alone on the ship, in the default sea (Hs 5 m, Tp 11 s) at 10.6 kn, oblique (150 deg)
+    // and beam (90 deg) seas; the bare ship sees the same sea (same seed).
+    let (t_end, from) = (400.0, 100.0);
+    for heading_deg in [150.0f64, 90.0] {
+        let bare = Fmu::new("bare");
+        assert_eq!(
+            bare.set_real("wave.heading", heading_deg.to_radians()),
+            fmi2OK
+        );
+        bare.no_foils();
+        bare.init();
+        let roll_bare = rms(&series(&bare, t_end, from, &["ship.roll"])[0]);
+
+        let keel = Fmu::new("keel");
+        assert_eq!(
+            keel.set_real("wave.heading", heading_deg.to_radians()),
+            fmi2OK
+        );
+        keel.no_foils();
+        assert_eq!(keel.set_boolean("foil[2].enabled", true), fmi2OK);
+        keel.init();
+        let s = series(
+            &keel,
+            t_end,
+            from,
+            &[
+                "ship.roll",
+                "foil[2].sideForce",
+                "foil[2].rollMoment",
+                "foil[2].verticalForce",
+                "foil[2].thrust",
+                "foils.totalThrust",
+            ],
+        );
+        let roll_keel = rms(&s[0]);
+        let mean_thrust = s[4].iter().sum::<f64>() / s[4].len() as f64;
+        let running_mean = keel.get_real("foil[2].meanThrust");
+        println!(
+            "vertical wing-keel at {heading_deg} deg: mean thrust {:.2} kN over {from}..{t_end} \
+             s (running mean {:.2} kN), side force rms {:.1} kN, roll moment rms {:.1} kN m, \
+             roll rms {:.3} deg with the keel vs {:.3} deg bare ({:+.1} %)",
+            mean_thrust / 1e3,
+            running_mean / 1e3,
+            rms(&s[1]) / 1e3,
+            rms(&s[2]) / 1e3,
+            roll_keel.to_degrees(),
+            roll_bare.to_degrees(),
+            100.0 * (roll_keel / roll_bare - 1.0)
+        );
+        assert!(mean_thrust > 0.0 && running_mean > 0.0, "{mean_thrust} N");
+        assert!(rms(&s[1]) > 0.0 && rms(&s[2]) > 0.0);
+        // A vertical foil has no vertical force; the total is its thrust.
+        assert!(s[3].iter().all(|v| *v == 0.0));
+        assert_eq!(s[4], s[5]);
+        // The keel's lift opposes the roll motion (seed section 6: an anti-roll device).
+        assert!(
+            roll_keel < roll_bare,
+            "roll rms {roll_keel} rad with the keel, {roll_bare} rad bare"
+        );
+    }
+}
+
+#[test]
+fn a_commanded_pitch_step_follows_the_rate_limited_first_order_actuator() {
+    // Calm water at 10.6 kn, foil[1] in pitchMode 3 (tau 0.2 s, rate limit 0.5 rad/s); at
+    // t0 = 2 s the command steps from 0 to 0.3 rad. The actuator, relative to the hull,
+    // d(theta)/dt = clamp((theta_c - theta)/tau, -r, r), ramps at r until the error is r tau
+    // (theta_c - r tau = 0.2 rad at t0 + 0.4 s), then decays exponentially with tau.
+    let (tau, rate, command, t0) = (0.2, 0.5, 0.3, 2.0);
+    let fmu = Fmu::new("cmd");
+    assert_eq!(fmu.set_integer("wave.kind", 0), fmi2OK);
+    assert_eq!(fmu.set_integer("foil[1].pitchMode", 3), fmi2OK);
+    assert_eq!(fmu.set_real("foil[1].actuatorTimeConstant", tau), fmi2OK);
+    assert_eq!(fmu.set_real("foil[1].pitchRateLimit", rate), fmi2OK);
+    fmu.init();
+    let h = 0.05;
+    let ramp_end = t0 + (command - rate * tau) / rate;
+    let analytic = |t: f64| -> (f64, f64) {
+        if t <= t0 {
+            (0.0, 0.0)
+        } else if t <= ramp_end {
+            (rate * (t - t0), rate)
+        } else {
+            let e = rate * tau * (-(t - ramp_end) / tau).exp();
+            (command - e, e / tau)
+        }
+    };
+    let mut worst = (0.0f64, 0.0f64);
+    for k in 0..200 {
+        let t = k as f64 * h;
+        if (t - t0).abs() < 1e-9 {
+            assert_eq!(fmu.set_real("foil[1].pitchCommand", command), fmi2OK);
+        }
+        assert_eq!(fmu.step(t, h), fmi2OK, "{:?}", fmu.log.all());
+        let (theta, theta_dot) = analytic(t + h);
+        let got = fmu.get_real("foil[1].pitchAngle");
+        let got_rate = fmu.get_real("foil[1].pitchRate");
+        worst.0 = worst.0.max((got - theta).abs());
+        worst.1 = worst.1.max((got_rate - theta_dot).abs());
+        // RK4 (0.01 s) integrates the ramp exactly and the exponential to (h/tau)^5/120
+        // ~ 3e-9 of the error per step; the switch falls on a sub-step boundary.
+        assert!(
+            (got - theta).abs() < 1e-6,
+            "t = {}: pitch {got} rad, analytic {theta} rad",
+            t + h
+        );
+        assert!(
+            (got_rate - theta_dot).abs() < 1e-5,
+            "t = {}: pitch rate {got_rate} rad/s, analytic {theta_dot} rad/s",
+            t + h
+        );
+    }
+    println!(
+        "commanded step 0 -> {command} rad: largest error {:.2e} rad, rate {:.2e} rad/s",
+        worst.0, worst.1
+    );
+}
+
+#[test]
+fn a_spring_foil_in_waves_oscillates_and_its_damper_harvests_power() {
+    // foil[1] on a torsion spring (k 5e4 N m/rad, I_p 100 kg m^2, damper 2e3 N m s/rad) in
+    // regular head waves (1 m, 8 s) at 10.6 kn.
+    let damping = 2.0e3;
+    let fmu = Fmu::new("spring");
+    assert_eq!(fmu.set_integer("wave.kind", 1), fmi2OK);
+    assert_eq!(fmu.set_integer("foil[1].pitchMode", 2), fmi2OK);
+    assert_eq!(fmu.set_real("foil[1].pitchDamping", damping), fmi2OK);
+    fmu.init();
+    let s = series(
+        &fmu,
+        200.0,
+        100.0,
+        &[
+            "foil[1].pitchAngle",
+            "foil[1].pitchRate",
+            "foil[1].actuationPower",
+            "foil[1].thrust",
+        ],
+    );
+    let theta = &s[0];
+    let mean = theta.iter().sum::<f64>() / theta.len() as f64;
+    let crossings = theta
+        .windows(2)
+        .filter(|w| (w[0] - mean) * (w[1] - mean) < 0.0)
+        .count();
+    let amplitude = theta.iter().map(|v| (v - mean).abs()).fold(0.0, f64::max);
+    let mean_power = s[2].iter().sum::<f64>() / s[2].len() as f64;
+    let damper = damping * s[1].iter().map(|v| v * v).sum::<f64>() / s[1].len() as f64;
+    println!(
+        "spring foil: pitch amplitude {:.2} deg, {crossings} mean crossings in 100 s, mean \
+         thrust {:.2} kN, mean actuation power {:.3} kW, damper c <theta_dot^2> {:.3} kW",
+        amplitude.to_degrees(),
+        s[3].iter().sum::<f64>() / s[3].len() as f64 / 1e3,
+        mean_power / 1e3,
+        damper / 1e3
+    );
+    // The encounter period of 8 s head waves at 10.6 kn is ~5.1 s: ~39 crossings in 100 s.
+    assert!(crossings >= 20, "{crossings} crossings");
+    assert!(amplitude > 0.1f64.to_radians(), "{amplitude} rad");
+    // Over whole cycles the spring's power averages out: the hull's mean power through spring
+    // and damper is minus the damper's c <theta_dot^2> (sampled at 0.05 s over ~20 cycles).
+    assert!(mean_power < 0.0, "{mean_power} W");
+    assert!(
+        (mean_power + damper).abs() < 0.05 * damper,
+        "mean actuation power {mean_power} W, damper {damper} W"
+    );
+}
+
+/// The bit patterns of every Real output over `steps` steps after initialisation, with
+/// foil[1] fixed at 0 (mode 0: the largest angles of attack) in the default sea and one
+/// switch of foil[1] set.
+fn run_with(switch: Option<(&str, bool)>, steps: usize) -> Vec<Vec<u64>> {
+    let fmu = Fmu::new("opt");
+    assert_eq!(fmu.set_integer("foil[1].pitchMode", 0), fmi2OK);
+    if let Some((name, value)) = switch {
+        assert_eq!(fmu.set_boolean(name, value), fmi2OK);
+    }
+    fmu.init();
+    run(&fmu, 0.0, 0.05, steps)
+}
+
+#[test]
+fn the_foil_option_switches_change_the_results() {
+    let steps = 1200; // 60 s
+    let reference = run_with(None, steps);
+    let thrust = output_refs()
+        .iter()
+        .position(|r| *r == vr("foil[1].meanThrust"))
+        .unwrap();
+    let mean_thrust = |run: &[Vec<u64>]| f64::from_bits(run[steps - 1][thrust]);
+    for (name, value) in [
+        ("foil[1].unsteady", false),
+        ("foil[1].stall", false),
+        ("foil[1].dynamicStall", true),
+        ("foil[1].freeSurface", false),
+    ] {
+        let other = run_with(Some((name, value)), steps);
+        println!(
+            "{name} = {value}: mean thrust {:.3} kN after 60 s (defaults {:.3} kN)",
+            mean_thrust(&other) / 1e3,
+            mean_thrust(&reference) / 1e3
+        );
+        assert_ne!(other, reference, "{name} = {value} changed nothing");
+    }
+    // The same run twice is the same (so the differences above are the switches').
+    assert_eq!(run_with(None, steps), reference);
+}
+
+#[test]
+fn wave_corrected_active_pitch_differs_from_the_plain_rule_and_fixed_pitch_holds_its_angle() {
+    let active = |wave_corrected: bool| {
+        let fmu = Fmu::new("a");
+        assert_eq!(
+            fmu.set_boolean("foil[1].waveCorrected", wave_corrected),
+            fmi2OK
+        );
+        fmu.init();
+        run(&fmu, 0.0, 0.05, 600)
+    };
+    assert_ne!(active(true), active(false));
+    // Mode 0 holds neutralPitch relative to the hull, with zero pitch rate and no actuation.
+    let fmu = Fmu::new("f");
+    assert_eq!(fmu.set_integer("foil[1].pitchMode", 0), fmi2OK);
+    assert_eq!(fmu.set_real("foil[1].neutralPitch", 0.05), fmi2OK);
+    fmu.init();
+    for k in 0..400 {
+        assert_eq!(fmu.step(k as f64 * 0.05, 0.05), fmi2OK);
+        assert_eq!(fmu.get_real("foil[1].pitchAngle"), 0.05);
+        assert_eq!(fmu.get_real("foil[1].pitchRate"), 0.0);
+        assert_eq!(fmu.get_real("foil[1].actuationPower"), 0.0);
+    }
+}
+
+fn serialize(fmu: &Fmu) -> Vec<u8> {
+    let mut st: fmi2FMUstate = null_mut();
+    let mut size = 0;
+    unsafe {
+        assert_eq!(fmi2GetFMUstate(fmu.c, &mut st), fmi2OK);
+        assert_eq!(fmi2SerializedFMUstateSize(fmu.c, st, &mut size), fmi2OK);
+        let mut bytes = vec![0u8; size];
+        assert_eq!(
+            fmi2SerializeFMUstate(fmu.c, st, bytes.as_mut_ptr() as *mut _, size),
+            fmi2OK
+        );
+        assert_eq!(fmi2FreeFMUstate(fmu.c, &mut st), fmi2OK);
+        bytes
+    }
+}
+
+fn restore(fmu: &Fmu, bytes: &[u8]) -> fmi2Status {
+    let mut st: fmi2FMUstate = null_mut();
+    unsafe {
+        let s = fmi2DeSerializeFMUstate(fmu.c, bytes.as_ptr() as *const _, bytes.len(), &mut st);
+        if s != fmi2OK {
+            return s;
+        }
+        assert_eq!(fmi2SetFMUstate(fmu.c, st), fmi2OK);
+        assert_eq!(fmi2FreeFMUstate(fmu.c, &mut st), fmi2OK);
+    }
+    fmi2OK
+}
+
+#[test]
+fn fmu_states_carry_the_pitch_commands_and_continue_bit_for_bit() {
+    // Two commanded foils (foil[1] and foil[3], a copy of the wing 15 m aft) in the default
+    // sea; commands set at 10 s, the state taken at 20 s.
+    let setup = |name: &str| {
+        let fmu = Fmu::new(name);
+        for slot in [1, 3] {
+            assert_eq!(
+                fmu.set_boolean(&format!("foil[{slot}].enabled"), true),
+                fmi2OK
+            );
+            assert_eq!(
+                fmu.set_integer(&format!("foil[{slot}].pitchMode"), 3),
+                fmi2OK
+            );
+        }
+        assert_eq!(fmu.set_real("foil[3].x", -15.0), fmi2OK);
+        fmu.init();
+        fmu
+    };
+    let a = setup("a");
+    run(&a, 0.0, 0.05, 200);
+    assert_eq!(a.set_real("foil[1].pitchCommand", 0.2), fmi2OK);
+    assert_eq!(a.set_real("foil[3].pitchCommand", -0.1), fmi2OK);
+    run(&a, 10.0, 0.05, 200);
+    let bytes = serialize(&a);
+    let first = run(&a, 20.0, 0.05, 200);
+    // The commands reached the foils.
+    assert!((a.get_real("foil[1].pitchAngle") - 0.2).abs() < 1e-6);
+    assert!((a.get_real("foil[3].pitchAngle") + 0.1).abs() < 1e-6);
+    // A fresh instance (commands 0) restored from the bytes continues bit for bit.
+    let b = setup("b");
+    assert_eq!(restore(&b, &bytes), fmi2OK, "{:?}", b.log.all());
+    assert_eq!(b.get_real("foil[1].pitchCommand"), 0.2);
+    assert_eq!(run(&b, 20.0, 0.05, 200), first);
+    // The same instance, with other commands set after the state was taken, too.
+    assert_eq!(a.set_real("foil[1].pitchCommand", -0.3), fmi2OK);
+    assert_eq!(restore(&a, &bytes), fmi2OK, "{:?}", a.log.all());
+    assert_eq!(run(&a, 20.0, 0.05, 200), first);
 }

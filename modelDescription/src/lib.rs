@@ -23,7 +23,8 @@ pub use osp::{osp_model_description_xml, OSP_NAMESPACE};
 pub use table::{
     foil_value_reference, unit_definition, units, variable, variables, BaseUnitExponents,
     Causality, DisplayUnit, FoilOut, FoilParam, Initial, Key, Start, UnitDefinition, VarType,
-    Variability, Variable, FOILS_TOTAL_THRUST_VR, FOIL_SLOTS,
+    Variability, Variable, DEFAULT_SPRING_STIFFNESS, FOILS_TOTAL_THRUST_VR, FOIL_PITCH_COMMAND_K,
+    FOIL_SLOTS, MAX_FOIL_PITCH_RAD,
 };
 pub use xml::{
     model_description_xml, DEFAULT_START_TIME_S, DEFAULT_STEP_SIZE_S, DEFAULT_STOP_TIME_S,

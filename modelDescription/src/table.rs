@@ -110,6 +110,17 @@ pub enum FoilParam {
     W = 11,
     SpringStiffness = 12,
     Chi = 13,
+    PitchInertia = 14,
+    PitchDamping = 15,
+    NeutralPitch = 16,
+    PitchRateLimit = 17,
+    ActuatorTimeConstant = 18,
+    WaveCorrected = 19,
+    // k = 20 is the pitchCommand input.
+    Unsteady = 21,
+    Stall = 22,
+    DynamicStall = 23,
+    FreeSurface = 24,
 }
 
 /// An output of one foil; value reference `1000 + 100 i + 50 + k`.
@@ -127,7 +138,22 @@ pub enum FoilOut {
     ActuationPower = 9,
     MeanThrust = 10,
     MeanActuationPower = 11,
+    PitchRate = 12,
+    ShipPower = 13,
+    WavePower = 14,
+    MeanShipPower = 15,
+    MeanWavePower = 16,
 }
+
+/// Value-reference offset `k` of a foil slot's pitch command input.
+pub const FOIL_PITCH_COMMAND_K: u32 = 20;
+
+/// Largest |angle| (rad) of a foil's fixed or neutral pitch and of its pitch command: the
+/// model's `ship::MAX_FOIL_PITCH_RAD`, here as the table's bounds.
+pub const MAX_FOIL_PITCH_RAD: f64 = 0.5;
+
+/// Start value of `foil[i].springStiffness` (N m/rad).
+pub const DEFAULT_SPRING_STIFFNESS: f64 = 50_000.0;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Variable {
@@ -443,23 +469,33 @@ fn foil_slot_variables(slot: usize) -> Vec<Variable> {
     let m = Some("m");
     let mut v = vec![
         p("enabled", FoilParam::Enabled, Start::Boolean(d.enabled), None, None, None, None, "attached to the ship"),
-        p("arrangement", FoilParam::Arrangement, Start::Integer(d.vertical as i32), None, None, Some(0.0), Some(1.0), "0 horizontal (span across, root chord on the plane of symmetry), 1 vertical (root at the top, span downwards; not yet supported when enabled)"),
+        p("arrangement", FoilParam::Arrangement, Start::Integer(d.vertical as i32), None, None, Some(0.0), Some(1.0), "0 horizontal (span across, root chord on the plane of symmetry; driven by heave and pitch), 1 vertical wing-keel (root chord at the upper end, span downwards; driven by sway and roll)"),
         p("x", FoilParam::X, Start::Real(d.x), m, None, Some(-1000.0), Some(1000.0), "pivot of the root chord, x in the ship frame (forward of midship)"),
         p("y", FoilParam::Y, Start::Real(0.0), m, None, Some(-1000.0), Some(1000.0), "pivot of the root chord, y in the ship frame (to port)"),
-        p("z", FoilParam::Z, Start::Real(d.z), m, None, Some(-1000.0), Some(0.0), "pivot of the root chord, z in the ship frame (up from the calm waterline: negative, submerged)"),
+        p("z", FoilParam::Z, Start::Real(d.z), m, None, Some(-1000.0), Some(0.0), "pivot of the root chord, z in the ship frame (up from the calm waterline: negative, submerged; the upper end of a vertical foil)"),
         p("span", FoilParam::Span, Start::Real(6.0), m, None, Some(1e-3), Some(100.0), "full span (tip to tip for a horizontal foil, root to tip for a vertical one)"),
         p("chordRoot", FoilParam::ChordRoot, Start::Real(1.0), m, None, Some(1e-3), Some(50.0), "root chord"),
         p("chordTip", FoilParam::ChordTip, Start::Real(0.5), m, None, Some(1e-3), Some(50.0), "tip chord"),
         p("sweep", FoilParam::Sweep, Start::Real(d.sweep_deg.to_radians()), Some("rad"), DEG, Some(-PI / 3.0), Some(PI / 3.0), "leading-edge sweep, positive swept back"),
         p("pivot", FoilParam::Pivot, Start::Real(d.pivot), Some("1"), None, Some(0.0), Some(1.0), "chord fraction of the pitch axis from the leading edge"),
-        p("pitchMode", FoilParam::PitchMode, Start::Integer(1), None, None, Some(0.0), Some(3.0), "pitch: 0 fixed (at 0 to the hull), 1 active theta = w atan((hd - v_wave)/U) (core seed eq. 2), 2 torsion spring and 3 pitch command (not yet supported)"),
-        p("w", FoilParam::W, Start::Real(0.5), Some("1"), None, Some(0.0), Some(1.0), "feathering parameter of the active pitch rule (0 fixed, 1 feathering)"),
-        p("springStiffness", FoilParam::SpringStiffness, Start::Real(0.0), Some("N.m/rad"), None, Some(0.0), None, "torsion spring stiffness (pitchMode 2 only, not yet supported)"),
+        p("pitchMode", FoilParam::PitchMode, Start::Integer(1), None, None, Some(0.0), Some(3.0), "pitch relative to the hull: 0 fixed at neutralPitch, 1 active theta = w atan((hd - v_wave)/U) (core seed eq. 2; v_wave only with waveCorrected), 2 torsion spring about neutralPitch (its own degree of freedom: springStiffness, pitchDamping, pitchInertia), 3 follows the pitchCommand input through a first-order actuator (actuatorTimeConstant, pitchRateLimit)"),
+        p("w", FoilParam::W, Start::Real(0.5), Some("1"), None, Some(0.0), Some(1.0), "feathering parameter of the active pitch rule, pitchMode 1 (0 fixed, 1 feathering)"),
+        p("springStiffness", FoilParam::SpringStiffness, Start::Real(DEFAULT_SPRING_STIFFNESS), Some("N.m/rad"), None, Some(0.0), None, "torsion spring stiffness between foil and hull, pitchMode 2 (must be > 0 there)"),
         p("chi", FoilParam::Chi, Start::Real(1.0), Some("1"), None, Some(1e-6), Some(2.0), "correction factor of the 3D factor AR/(AR + 2) chi (core seed eq. 14), in (0, 2]"),
+        p("pitchInertia", FoilParam::PitchInertia, Start::Real(100.0), Some("kg.m2"), None, Some(0.0), None, "structural pitch inertia of the foil about its pitch axis, pitchMode 2 (the added inertia of the water is added by the model)"),
+        p("pitchDamping", FoilParam::PitchDamping, Start::Real(0.0), Some("N.m.s/rad"), None, Some(0.0), None, "damper between foil and hull, pitchMode 2 (the power it absorbs is harvested)"),
+        p("neutralPitch", FoilParam::NeutralPitch, Start::Real(0.0), Some("rad"), DEG, Some(-MAX_FOIL_PITCH_RAD), Some(MAX_FOIL_PITCH_RAD), "pitch relative to the hull, nose up: the fixed angle of pitchMode 0 and the spring's neutral angle of pitchMode 2"),
+        p("pitchRateLimit", FoilParam::PitchRateLimit, Start::Real(0.5), Some("rad/s"), Some("deg/s"), Some(1e-6), Some(100.0), "largest pitch rate of the actuator, pitchMode 3"),
+        p("actuatorTimeConstant", FoilParam::ActuatorTimeConstant, Start::Real(0.2), Some("s"), None, Some(1e-3), Some(100.0), "time constant of the first-order pitch actuator, pitchMode 3"),
+        p("waveCorrected", FoilParam::WaveCorrected, Start::Boolean(true), None, None, None, None, "the active pitch rule of pitchMode 1 includes the wave's normal orbital velocity at the reference point (second seed eq. 3.5); false: theta = w atan(hd/U) (core seed eq. 2)"),
+        p("unsteady", FoilParam::Unsteady, Start::Boolean(true), None, None, None, None, "unsteady circulation (Wagner and Kuessner lag states: Theodorsen C(k) for harmonic motion); false: quasi-steady, C(k) = S(k) = 1 (the core seed's linear theory)"),
+        p("stall", FoilParam::Stall, Start::Boolean(true), None, None, None, None, "NACA 0012 static polar with stall and post-stall; false: the attached lift line at every angle"),
+        p("dynamicStall", FoilParam::DynamicStall, Start::Boolean(false), None, None, None, None, "Oye dynamic stall (attached fraction lagging with tau = 3 in reduced time); false: static polar (only with stall)"),
+        p("freeSurface", FoilParam::FreeSurface, Start::Boolean(true), None, None, None, None, "free-surface factor on the lift from each strip's submergence (the loss of lift of an emerged strip is always applied)"),
     ];
     v.push(Variable {
         name: name("pitchCommand"),
-        value_reference: foil_value_reference(slot, 20),
+        value_reference: foil_value_reference(slot, FOIL_PITCH_COMMAND_K),
         var_type: VarType::Real,
         causality: Causality::Input,
         variability: Variability::Continuous,
@@ -467,10 +503,10 @@ fn foil_slot_variables(slot: usize) -> Vec<Variable> {
         unit: Some("rad"),
         display_unit: DEG,
         start: Some(Start::Real(0.0)),
-        min: None,
-        max: None,
+        min: Some(-MAX_FOIL_PITCH_RAD),
+        max: Some(MAX_FOIL_PITCH_RAD),
         description: leak(format!(
-            "Foil {n}: commanded pitch relative to the hull, nose up (used only by pitchMode 3, not yet supported: accepted and ignored)"
+            "Foil {n}: commanded pitch relative to the hull, nose up, for pitchMode 3 (other modes ignore it); takes effect at the next step"
         )),
         key: Key::FoilPitchCommand(slot),
     });
@@ -487,16 +523,21 @@ fn foil_slot_variables(slot: usize) -> Vec<Variable> {
     v.extend([
         o("thrust", FoilOut::Thrust, "N", Some("kN"), "force along +x, positive forward"),
         o("lift", FoilOut::Lift, "N", Some("kN"), "circulatory lift normal to the effective inflow"),
-        o("verticalForce", FoilOut::VerticalForce, "N", Some("kN"), "vertical force of the water on the foil (up), added mass included"),
-        o("sideForce", FoilOut::SideForce, "N", Some("kN"), "side force (to port); 0 for a horizontal foil"),
+        o("verticalForce", FoilOut::VerticalForce, "N", Some("kN"), "vertical force of the water on the foil (up), added mass included; 0 for a vertical foil"),
+        o("sideForce", FoilOut::SideForce, "N", Some("kN"), "side force of the water on the foil (to port), added mass included; 0 for a horizontal foil"),
         o("rollMoment", FoilOut::RollMoment, "N.m", Some("kN.m"), "roll moment of the foil's force about G (starboard down)"),
         o("angleOfAttack", FoilOut::AngleOfAttack, "rad", DEG, "span-weighted mean effective angle of attack"),
-        o("pitchAngle", FoilOut::PitchAngle, "rad", DEG, "pitch relative to the hull, nose up"),
-        o("verticalMotion", FoilOut::VerticalMotion, "m", None, "vertical displacement of the root pivot (up)"),
+        o("pitchAngle", FoilOut::PitchAngle, "rad", DEG, "pitch relative to the hull (nose up for a horizontal foil, nose to port for a vertical one)"),
+        o("pitchRate", FoilOut::PitchRate, "rad/s", Some("deg/s"), "rate of the pitch relative to the hull"),
+        o("verticalMotion", FoilOut::VerticalMotion, "m", None, "displacement of the root pivot normal to the foil (up for a horizontal foil, to port for a vertical one)"),
         o("pivotTorque", FoilOut::PivotTorque, "N.m", Some("kN.m"), "water's moment on the foil about its pitch axis, nose up (the actuator holds its opposite)"),
-        o("actuationPower", FoilOut::ActuationPower, "W", Some("kW"), "power the actuator delivers to the foil"),
+        o("actuationPower", FoilOut::ActuationPower, "W", Some("kW"), "power the actuator delivers to the foil (pitchMode 2: the power the hull delivers through spring and damper)"),
+        o("shipPower", FoilOut::ShipPower, "W", Some("kW"), "power the ship's motion delivers to the foil"),
+        o("wavePower", FoilOut::WavePower, "W", Some("kW"), "power the wave orbital flow delivers to the foil"),
         o("meanThrust", FoilOut::MeanThrust, "N", Some("kN"), "running mean of the thrust since the start"),
-        o("meanActuationPower", FoilOut::MeanActuationPower, "W", Some("kW"), "running mean of the actuation power since the start"),
+        o("meanActuationPower", FoilOut::MeanActuationPower, "W", Some("kW"), "running mean of the actuation power since the start (pitchMode 2: minus the damper's harvested power)"),
+        o("meanShipPower", FoilOut::MeanShipPower, "W", Some("kW"), "running mean of shipPower since the start"),
+        o("meanWavePower", FoilOut::MeanWavePower, "W", Some("kW"), "running mean of wavePower since the start"),
     ]);
     v
 }
@@ -591,6 +632,8 @@ static UNITS: &[UnitDefinition] = &[
     unit("kg/m3", exponents(1, -3, 0, 0), &[]),
     unit("W", exponents(1, 2, -3, 0), &[display("kW", 1e-3)]),
     unit("N.m/rad", exponents(1, 2, -2, -1), &[]),
+    unit("N.m.s/rad", exponents(1, 2, -1, -1), &[]),
+    unit("kg.m2", exponents(1, 2, 0, 0), &[]),
     unit("m3", exponents(0, 3, 0, 0), &[]),
 ];
 

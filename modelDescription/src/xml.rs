@@ -397,8 +397,9 @@ fn is_input(v: &Variable) -> bool {
 /// from the integrator state or time only.
 fn has_direct_feedthrough(v: &Variable) -> bool {
     use crate::table::{FoilOut, Key};
-    // The foils' forces include their added mass (the ship's accelerations); their pitch,
-    // pivot motion and running means follow from the state only.
+    // The foils' forces, pitch rates and powers include their added mass and the ship's
+    // accelerations (and a commanded foil's rate its command); their pitch, pivot motion and
+    // running means follow from the state only.
     match v.key {
         Key::Acceleration(_) | Key::FoilsTotalThrust => true,
         Key::FoilOutput(_, which) => !matches!(
@@ -407,6 +408,8 @@ fn has_direct_feedthrough(v: &Variable) -> bool {
                 | FoilOut::VerticalMotion
                 | FoilOut::MeanThrust
                 | FoilOut::MeanActuationPower
+                | FoilOut::MeanShipPower
+                | FoilOut::MeanWavePower
         ),
         _ => false,
     }
@@ -426,11 +429,10 @@ fn index_list(indices: &[usize]) -> String {
 }
 
 fn model_structure() -> ModelStructure {
-    // The pitch commands are not used yet (pitchMode 3 is not supported): only the external
-    // force and moments feed through.
-    let inputs = index_list(&indices(|v| {
-        is_input(v) && matches!(v.key, crate::table::Key::ExternalForce(_))
-    }));
+    // Every input may feed through: the external force and moments act on the accelerations
+    // at once, and a commanded foil's pitch rate (so its forces and, through the coupling,
+    // the ship's accelerations and every foil's added-mass force) follows its command.
+    let inputs = index_list(&indices(is_input));
     let outputs = variables()
         .iter()
         .enumerate()

@@ -481,9 +481,9 @@ fn model_structure_lists_exactly_the_outputs_and_initial_unknowns() {
         indices(&root, "Derivatives").is_empty(),
         "CS only: no derivatives"
     );
-    // 16 ship outputs, foils.totalThrust and 12 outputs per foil slot; 7 calculated parameters.
-    assert_eq!(expected_outputs.len(), 16 + 1 + 4 * 12);
-    assert_eq!(expected_initial.len(), 16 + 1 + 4 * 12 + 7);
+    // 16 ship outputs, foils.totalThrust and 17 outputs per foil slot; 7 calculated parameters.
+    assert_eq!(expected_outputs.len(), 16 + 1 + 4 * 17);
+    assert_eq!(expected_initial.len(), 16 + 1 + 4 * 17 + 7);
     // Output dependencies may only name inputs (no states in CS), in increasing order.
     for (index, deps) in outputs {
         let deps = deps.expect("explicit dependencies on every output");
@@ -502,8 +502,9 @@ fn model_structure_lists_exactly_the_outputs_and_initial_unknowns() {
         let name = attr(index, "name").unwrap();
         // direct feedthrough: the accelerations are M^-1 (F_ext + ...) now; states and the
         // wave elevation do not see an input before the next step. The foils' forces include
-        // their added mass (so the accelerations); their pitch, pivot motion and running means
-        // are states. The pitch commands are unused so far (pitchMode 3 not supported).
+        // their added mass (so the accelerations), and so do their pitch rates and powers; their
+        // pitch, pivot motion and running means are states. Every input feeds through: the
+        // 4 external forces and moments and the 4 pitch commands (a commanded foil's rate).
         let foil_force = name == "foils.totalThrust"
             || (name.starts_with("foil[")
                 && [
@@ -515,11 +516,14 @@ fn model_structure_lists_exactly_the_outputs_and_initial_unknowns() {
                     ".angleOfAttack",
                     ".pivotTorque",
                     ".actuationPower",
+                    ".pitchRate",
+                    ".shipPower",
+                    ".wavePower",
                 ]
                 .iter()
                 .any(|f| name.ends_with(f)));
         let expected = if name.ends_with("Acceleration") || foil_force {
-            4
+            4 + 4
         } else {
             0
         };
