@@ -59,6 +59,12 @@ def var(md):
     return {v.name: v for v in md.modelVariables}
 
 
+# FMPy's addLoggerProxy keeps the last logger it wrapped in a process-wide pointer (its C
+# logging library): a Slave's callbacks must outlive the Slave, or a later FMU that logs (an
+# error of simulate_fmu, say) calls a freed Python callback and the interpreter segfaults.
+_CALLBACKS_KEPT_ALIVE = []
+
+
 class Slave:
     """An FMU2Slave with a recording logger; `messages` holds (status, category, text)."""
 
@@ -76,6 +82,7 @@ class Slave:
         self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
         addLoggerProxy(ctypes.byref(self.callbacks))
+        _CALLBACKS_KEPT_ALIVE.append((self.callbacks, log))
         self.fmu = FMU2Slave(
             guid=guid or md.guid,
             unzipDirectory=unzipdir,

@@ -307,3 +307,74 @@ def test_step_sizes_from_1e_6_to_10_s_agree_with_a_fine_reference(new_slave, md)
             # above the RK4 truncation error at 0.01 s and far below any modelling effect.
             assert abs(last[j] - expected[j]) <= 1e-6 * scale[j], (h, v.name, last[j], expected[j])
         s.free()
+
+
+def test_a_spring_foil_without_stiffness_fails_initialisation_naming_the_variable(new_slave, var):
+    # The table admits springStiffness = 0 (the other modes ignore it); pitchMode 2 needs > 0.
+    s = new_slave()
+    s.setInteger([var["foil[1].pitchMode"].valueReference], [2])
+    s.setReal([var["foil[1].springStiffness"].valueReference], [0.0])
+    with pytest.raises(FMICallException):
+        s.init()
+    assert s.logged("foil[1].springStiffness"), s.messages
+
+
+def test_the_vertical_wing_keel_in_beam_seas_through_simulate_fmu(fmu):
+    # foil[2]'s defaults are the seed's vertical wing-keel; alone on the ship, beam seas.
+    names = ["ship.roll", "foil[2].thrust", "foil[2].sideForce", "foil[2].rollMoment",
+             "foil[2].verticalForce", "foil[2].meanThrust", "foil[2].pitchAngle", "foils.totalThrust"]
+    start = {"foil[1].enabled": False, "foil[2].enabled": True, "wave.heading": math.radians(90.0)}
+    result = simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=300.0, step_size=H,
+                          output_interval=H, output=names, start_values=start)
+    for name in names:
+        assert np.isfinite(result[name]).all(), name
+    after_ramp = result["time"] >= 100.0
+    assert np.mean(result["foil[2].thrust"][after_ramp]) > 0.0
+    assert result["foil[2].meanThrust"][-1] > 0.0
+    assert np.std(result["foil[2].sideForce"][after_ramp]) > 0.0
+    assert np.std(result["foil[2].rollMoment"][after_ramp]) > 0.0
+    assert not np.any(result["foil[2].verticalForce"])
+    assert np.array_equal(result["foils.totalThrust"], result["foil[2].thrust"])
+
+
+def test_a_commanded_foil_follows_its_pitch_command_input(new_slave, var):
+    # Calm water, foil[1] in pitchMode 3 (tau 0.2 s, rate limit 0.5 rad/s): a step to 0.05 rad
+    # (below r tau = 0.1 rad: no rate limiting) is theta = 0.05 (1 - exp(-t/tau)).
+    s = new_slave()
+    s.setInteger([var["wave.kind"].valueReference], [0])
+    s.setInteger([var["foil[1].pitchMode"].valueReference], [3])
+    s.init()
+    s.setReal([var["foil[1].pitchCommand"].valueReference], [0.05])
+    rows = run_steps(s, [var["foil[1].pitchAngle"].valueReference], 0.0, H, 40)
+    for i, (theta,) in enumerate(rows):
+        t = (i + 1) * H
+        assert theta == pytest.approx(0.05 * (1.0 - math.exp(-t / 0.2)), abs=1e-7), t
+    # Outside [-0.5, 0.5] rad (or NaN) the command is refused with a log naming it.
+    for bad in (0.6, math.nan):
+        with pytest.raises(FMICallException):
+            s.setReal([var["foil[1].pitchCommand"].valueReference], [bad])
+        assert s.logged("foil[1].pitchCommand")
+
+
+def test_every_arrangement_and_pitch_mode_runs_together(new_slave, var, md):
+    # All four slots: the default wing (active), the vertical wing-keel (active), a spring wing
+    # aft and a commanded wing forward, in the default sea.
+    s = new_slave()
+    for slot in (2, 3, 4):
+        s.setBoolean([var[f"foil[{slot}].enabled"].valueReference], [True])
+    s.setInteger([var["foil[3].pitchMode"].valueReference], [2])
+    s.setReal([var["foil[3].x"].valueReference], [-15.0])
+    s.setInteger([var["foil[4].pitchMode"].valueReference], [3])
+    s.setReal([var["foil[4].x"].valueReference], [5.0])
+    s.init()
+    s.setReal([var["foil[4].pitchCommand"].valueReference], [0.1])
+    vrs = [v.valueReference for v in real_outputs(md)]
+    rows = run_steps(s, vrs, 0.0, H, 1200)
+    assert all_finite(rows)
+    names = [v.name for v in real_outputs(md)]
+    last = dict(zip(names, rows[-1]))
+    assert last["foils.totalThrust"] == pytest.approx(sum(last[f"foil[{i}].thrust"] for i in range(1, 5)),
+                                                      rel=1e-12, abs=1e-9)
+    assert last["foil[4].pitchAngle"] == pytest.approx(0.1, abs=1e-9)
+    spring = [r[names.index("foil[3].pitchAngle")] for r in rows[400:]]
+    assert np.std(spring) > 0.0

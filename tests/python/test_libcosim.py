@@ -102,3 +102,28 @@ def test_osp_system_structure_configuration_runs_and_matches_the_api_run(fmu, md
     assert all(math.isfinite(x) for x in configured)
     direct = cosim_run(fmu, md, 120.0, hs=HS)
     assert configured == direct
+
+
+def test_libcosim_runs_the_vertical_wing_keel_and_a_commanded_foil(fmu, md):
+    # foil[2] (the seed's vertical wing-keel) and foil[3] (a wing copy 15 m aft, pitchMode 3
+    # with a constant command given as the input's initial value) in oblique seas (150 deg).
+    ex = CosimExecution.from_step_size(step_size=STEP_NS)
+    idx = ex.add_local_slave(local_slave=CosimLocalSlave(fmu_path=str(fmu), instance_name="ship"))
+    assert idx >= 0
+    vr = {v.name.decode(): v.reference for v in ex.slave_variables(slave_index=idx)}
+    obs = CosimObserver.create_last_value()
+    assert ex.add_observer(observer=obs)
+    for slot in (2, 3):
+        assert ex.boolean_initial_value(slave_index=idx, variable_reference=vr[f"foil[{slot}].enabled"], value=True)
+    assert ex.integer_initial_value(slave_index=idx, variable_reference=vr["foil[3].pitchMode"], value=3)
+    assert ex.real_initial_value(slave_index=idx, variable_reference=vr["foil[3].x"], value=-15.0)
+    assert ex.real_initial_value(slave_index=idx, variable_reference=vr["foil[3].pitchCommand"], value=-0.1)
+    assert ex.real_initial_value(slave_index=idx, variable_reference=vr["wave.heading"], value=math.radians(150.0))
+    assert ex.simulate_until(target_time=int(300e9))
+    outs = real_outputs(md)
+    values = obs.last_real_values(slave_index=idx, variable_references=[vr[v.name] for v in outs])
+    assert all(math.isfinite(x) for x in values), values
+    last = {v.name: x for v, x in zip(outs, values)}
+    assert last["foil[2].meanThrust"] > 0.0
+    assert last["foil[2].verticalForce"] == 0.0
+    assert last["foil[3].pitchAngle"] == pytest.approx(-0.1, abs=1e-9)
