@@ -9,7 +9,11 @@
 //! (`FOILHULL_BENCH_STEPS` overrides the 3000 steps per row; the machine's cores are shared).
 //! The libcosim figures come from `tests/python/bench_libcosim.py`.
 //!
-//! Measured figures: README.md "Benchmarks" (to be filled in once every row runs).
+//! Measured (release, 3000 steps per row, every output read after each step; 2 shared
+//! cores): bare ship in calm water 17 us/DoStep (2900 x real time), bare ship in the sea
+//! 64 us (780 x), 1 foil 506 us (99 x), 2 foils 843 us (59 x), 3 foils 1220 us (41 x),
+//! 4 foils 1763 us (28 x); marginal cost per foil ~380 us/DoStep without the reads (75 us per
+//! RK4 sub-step). README.md "Benchmarks" has the table.
 
 use foilhull_tests::importer::{Fmu, Value};
 use foilhull_tests::paths::packaged_fmu;

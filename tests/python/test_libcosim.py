@@ -106,7 +106,9 @@ def test_osp_system_structure_configuration_runs_and_matches_the_api_run(fmu, md
 
 def test_libcosim_runs_the_vertical_wing_keel_and_a_commanded_foil(fmu, md):
     # foil[2] (the seed's vertical wing-keel) and foil[3] (a wing copy 15 m aft, pitchMode 3
-    # with a constant command given as the input's initial value) in oblique seas (150 deg).
+    # with a constant command given as the input's initial value) in beam seas (90 deg, where
+    # the keel's thrust is largest: ~2 kN alone; at 150 deg it is ~0.05 kN, too small for a
+    # sign over 300 s with another foil on the ship).
     ex = CosimExecution.from_step_size(step_size=STEP_NS)
     idx = ex.add_local_slave(local_slave=CosimLocalSlave(fmu_path=str(fmu), instance_name="ship"))
     assert idx >= 0
@@ -118,7 +120,7 @@ def test_libcosim_runs_the_vertical_wing_keel_and_a_commanded_foil(fmu, md):
     assert ex.integer_initial_value(slave_index=idx, variable_reference=vr["foil[3].pitchMode"], value=3)
     assert ex.real_initial_value(slave_index=idx, variable_reference=vr["foil[3].x"], value=-15.0)
     assert ex.real_initial_value(slave_index=idx, variable_reference=vr["foil[3].pitchCommand"], value=-0.1)
-    assert ex.real_initial_value(slave_index=idx, variable_reference=vr["wave.heading"], value=math.radians(150.0))
+    assert ex.real_initial_value(slave_index=idx, variable_reference=vr["wave.heading"], value=math.radians(90.0))
     assert ex.simulate_until(target_time=int(300e9))
     outs = real_outputs(md)
     values = obs.last_real_values(slave_index=idx, variable_references=[vr[v.name] for v in outs])
