@@ -667,6 +667,38 @@ mod tests {
     }
 
     #[test]
+    fn foil_value_references_follow_1000_plus_100_i_plus_k() {
+        let vr_of = |name: &str| {
+            variables()
+                .iter()
+                .find(|v| v.name == name)
+                .unwrap_or_else(|| panic!("{name} missing"))
+                .value_reference
+        };
+        assert_eq!(vr_of("foils.totalThrust"), 1000);
+        assert_eq!(vr_of("foil[1].enabled"), 1100);
+        assert_eq!(vr_of("foil[2].pitchInertia"), 1214);
+        assert_eq!(vr_of("foil[3].waveCorrected"), 1319);
+        assert_eq!(vr_of("foil[4].pitchCommand"), 1420);
+        assert_eq!(vr_of("foil[4].freeSurface"), 1424);
+        assert_eq!(vr_of("foil[1].thrust"), 1150);
+        assert_eq!(vr_of("foil[1].pitchRate"), 1162);
+        assert_eq!(vr_of("foil[4].meanWavePower"), 1466);
+        // Every slot has the same 24 parameters, one input and 17 outputs, within its block.
+        for slot in 0..FOIL_SLOTS {
+            let block = variables()
+                .iter()
+                .filter(|v| matches!(v.key, Key::FoilParameter(s, _) | Key::FoilPitchCommand(s) | Key::FoilOutput(s, _) if s == slot))
+                .collect::<Vec<_>>();
+            assert_eq!(block.len(), 24 + 1 + 17);
+            let base = foil_value_reference(slot, 0);
+            assert!(block
+                .iter()
+                .all(|v| (base..base + 100).contains(&v.value_reference)));
+        }
+    }
+
+    #[test]
     fn the_design_contract_names_exist() {
         for name in [
             "ship.speed",

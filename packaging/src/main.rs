@@ -121,7 +121,7 @@ fn mean(x: &[f64]) -> f64 {
 
 /// The foils' results over the statistics window: mean thrust (kN and as a share of the
 /// seed's calm-water resistance), rms and peak angle of attack, mean actuation power and the
-/// pivot's vertical motion, for every foil slot that produced thrust.
+/// pivot's motion normal to the foil, for every foil slot that produced thrust.
 fn print_foil_summary(t: &Trajectory, from: usize) {
     let deg = 180.0 / std::f64::consts::PI;
     let window = |name: &str| t.column(name).map(|c| &c[from.min(c.len())..]);
@@ -146,7 +146,7 @@ fn print_foil_summary(t: &Trajectory, from: usize) {
         let power = col("actuationPower").map(mean);
         let motion = col("verticalMotion").map(SignalStats::of);
         println!(
-            "    foil[{i}]: mean thrust {:.2} kN ({:.1} % of the resistance), angle of attack rms {} deg, peak {} deg, mean actuation power {} kW, pivot vertical motion rms {} m",
+            "    foil[{i}]: mean thrust {:.2} kN ({:.1} % of the resistance), angle of attack rms {} deg, peak {} deg, mean actuation power {} kW, pivot motion normal to the foil rms {} m",
             mean_thrust / 1e3,
             100.0 * mean_thrust / SEED_RESISTANCE_N,
             show(aoa.map(|s| s.rms), deg, 2),
