@@ -216,21 +216,35 @@ pub fn ship_foils(
     Ok((foils, slots))
 }
 
-/// The model numbers the ship's foils among the enabled ones (`foil[k]`, k = 1..): when that
-/// differs from the FMU's slot numbers, a note giving the correspondence for error messages.
-fn foil_numbering_note(slots: &[Option<usize>; FOIL_SLOTS]) -> String {
-    let pairs: Vec<String> = slots
-        .iter()
-        .enumerate()
-        .filter_map(|(slot, index)| index.map(|i| (slot, i)))
-        .filter(|(slot, i)| slot != i)
-        .map(|(slot, i)| format!("the ship's foil[{}] is the FMU's foil[{}]", i + 1, slot + 1))
-        .collect();
-    if pairs.is_empty() {
-        String::new()
-    } else {
-        format!(" ({})", pairs.join(", "))
+/// The model numbers the ship's foils among the enabled ones (`foil[k]`, k = 1..); the FMU
+/// by slot. `message` with every `foil[k]` renamed to its slot's `foil[n]` (one pass, so a
+/// renamed name is never renamed again), so that errors name the FMU's variables.
+fn renumber_foils(message: &str, slots: &[Option<usize>; FOIL_SLOTS]) -> String {
+    let slot_of = |k: usize| {
+        slots
+            .iter()
+            .position(|index| *index == Some(k.wrapping_sub(1)))
+            .map(|slot| slot + 1)
+    };
+    let mut out = String::with_capacity(message.len());
+    let mut rest = message;
+    while let Some(at) = rest.find("foil[") {
+        let (before, from) = rest.split_at(at + "foil[".len());
+        out.push_str(before);
+        let digits = from.bytes().take_while(u8::is_ascii_digit).count();
+        let renamed = from[..digits]
+            .parse::<usize>()
+            .ok()
+            .filter(|_| from[digits..].starts_with(']'))
+            .and_then(slot_of);
+        match renamed {
+            Some(n) => out.push_str(&n.to_string()),
+            None => out.push_str(&from[..digits]),
+        }
+        rest = &from[digits..];
     }
+    out.push_str(rest);
+    out
 }
 
 /// The hull of a preset name.
@@ -356,7 +370,7 @@ pub fn build(parameters: &ParameterStore, resources: Option<&Path>) -> Result<Bu
     };
     let (foils, foil_slots) = ship_foils(parameters, def.water.density_kg_m3)?;
     let initial_ship = Ship::with_foils(&def, &radiation, waves, options, foils)
-        .map_err(|e| format!("{e}{}", foil_numbering_note(&foil_slots)))?;
+        .map_err(|e| renumber_foils(&e.to_string(), &foil_slots))?;
     Ok(Built {
         parameters: parameters.clone(),
         calculated: Calculated {
@@ -513,12 +527,17 @@ mod tests {
     }
 
     #[test]
-    fn the_foil_numbering_note_maps_ship_foils_to_slots() {
-        assert_eq!(foil_numbering_note(&[Some(0), Some(1), None, None]), "");
+    fn model_foil_numbers_become_the_fmus_slots() {
+        let slots = [None, Some(0), None, Some(1)];
         assert_eq!(
-            foil_numbering_note(&[None, Some(0), None, Some(1)]),
-            " (the ship's foil[1] is the FMU's foil[2], the ship's foil[2] is the FMU's foil[4])"
+            renumber_foils(
+                "foil[1].span and foil[2].pivot; foil[12] foil[x] foil[",
+                &slots
+            ),
+            "foil[2].span and foil[4].pivot; foil[12] foil[x] foil["
         );
+        let identity = [Some(0), Some(1), Some(2), Some(3)];
+        assert_eq!(renumber_foils("foil[3].w", &identity), "foil[3].w");
     }
 
     #[test]

@@ -107,6 +107,24 @@ fn a_spring_foil_without_stiffness_fails_initialisation_naming_the_variable() {
             fmu.log.all()
         );
     }
+    // A spring too stiff for the solver step (pitch natural frequency omega with
+    // omega * solver.step > 2) is refused by the model; the log names the FMU's slot (foil[3]
+    // is the ship's first foil here).
+    let fmu = Fmu::new("stiff");
+    fmu.no_foils();
+    assert_eq!(fmu.set_boolean("foil[3].enabled", true), fmi2OK);
+    assert_eq!(fmu.set_integer("foil[3].pitchMode", 2), fmi2OK);
+    assert_eq!(fmu.set_real("foil[3].springStiffness", 1e10), fmi2OK);
+    assert_eq!(fmu.set_real("foil[3].pitchInertia", 0.0), fmi2OK);
+    assert_eq!(fmu.setup(0.0, None), fmi2OK);
+    assert_eq!(fmu.enter(), fmi2OK);
+    assert_eq!(fmu.exit(), fmi2Error);
+    assert!(
+        fmu.log.contains("foil[3].springStiffness") && fmu.log.contains("solver.step"),
+        "{:?}",
+        fmu.log.all()
+    );
+    assert!(!fmu.log.contains("foil[1]"), "{:?}", fmu.log.all());
     // A zero stiffness is fine for the other modes, and on a disabled spring foil.
     let fmu = Fmu::new("d");
     assert_eq!(fmu.set_real("foil[1].springStiffness", 0.0), fmi2OK);
