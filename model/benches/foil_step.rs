@@ -89,6 +89,5 @@ fn main() {
             1e6 * (c - previous)
         );
         previous = c;
-
     }
 }

@@ -819,9 +819,14 @@ impl Foil {
         }
     }
 
-    fn strip_flow(&self, strip: &Strip, input: &FoilInput, si: &StripInput) -> StripFlow {
-        let th = input.pitch_rad;
-        let (sin_t, cos_t) = th.sin_cos();
+    /// Inflow of a strip; (sin_t, cos_t) of the chord angle `input.pitch_rad`.
+    fn strip_flow(
+        &self,
+        strip: &Strip,
+        input: &FoilInput,
+        si: &StripInput,
+        (sin_t, cos_t): (f64, f64),
+    ) -> StripFlow {
         let b = strip.semichord_m();
         let d34 = b * (0.5 - strip.theodorsen_a);
         // Relative inflow: axial from ahead, normal (w_w - hd) (notes section 1, nonlinear).
@@ -840,7 +845,7 @@ impl Foil {
         };
         StripFlow {
             v_t,
-            v_rel: v_x.hypot(v_n),
+            v_rel: (v_x * v_x + v_n * v_n).sqrt(),
             w34: v_x * sin_t + w_n_wagner * cos_t + d34 * input.pitch_rate_rad_s,
             w_gust,
             normal_accel: (wave_accel - si.normal_acceleration_m_s2) * cos_t,
@@ -865,18 +870,19 @@ impl Foil {
         let m = self.states_per_strip();
         let rho = self.options.density_kg_m3;
         let k3d = self.three_d_factor();
-        let th = input.pitch_rad;
+        let (st, ct) = input.pitch_rad.sin_cos();
         let thd = input.pitch_rate_rad_s;
         let thdd = input.pitch_acceleration_rad_s2;
         let mut out = FoilOutput {
             state_derivative: vec![0.0; state.len()],
+            strips: Vec::with_capacity(strips.len()),
             ..FoilOutput::default()
         };
         let mut span_sum = 0.0;
         for (j, (strip, si)) in strips.iter().zip(&input.strips).enumerate() {
             let x = &state[j * m..(j + 1) * m];
             let dx = &mut out.state_derivative[j * m..(j + 1) * m];
-            let flow = self.strip_flow(strip, input, si);
+            let flow = self.strip_flow(strip, input, si, (st, ct));
             let c = strip.chord_m;
             let b = 0.5 * c;
             let a = strip.theodorsen_a;
@@ -933,13 +939,18 @@ impl Foil {
                 * (b * a * flow.normal_accel
                     - flow.v_t * b * (0.5 - a) * thd
                     - b * b * (0.125 + a * a) * thdd);
-            // Lift normal to the effective inflow at phi_e = theta - alpha (notes section 7).
-            let phi_e = th - alpha;
-            let (sp, cp) = phi_e.sin_cos();
-            let (st, ct) = th.sin_cos();
+            // Lift normal to the effective inflow at phi_e = theta - alpha (notes section 7);
+            // cos and sin of alpha = atan2(w_eff, v_t) are v_t/|V_eff| and w_eff/|V_eff|.
+            let v_eff = v_eff2.sqrt();
+            let (ca, sa) = if v_eff > 0.0 {
+                (flow.v_t / v_eff, w_eff / v_eff)
+            } else {
+                (1.0, 0.0)
+            };
+            let (sp, cp) = (st * ca - ct * sa, ct * ca + st * sa);
             let thrust = -lift * sp - drag * cp - l_nc * st;
             let normal = lift * cp - drag * sp + l_nc * ct;
-            let chord_normal_circ = lift * alpha.cos() + drag * alpha.sin();
+            let chord_normal_circ = lift * ca + drag * sa;
             let arm = (strip.pivot_fraction - self.polar.centre_of_pressure(f)) * c;
             let moment = chord_normal_circ * arm + m_nc;
             let power = -normal * si.normal_velocity_m_s - moment * thd;
@@ -954,9 +965,8 @@ impl Foil {
             // Work of the lift and drag (along and normal to the effective inflow (v_t, w_eff),
             // chord axes) on the 3/4-chord relative flow (v_t, w34 + w_gust).
             let w_flow = flow.w34 + flow.w_gust;
-            let v_eff = v_eff2.sqrt().max(f64::MIN_POSITIVE);
-            out.drag_power_w += drag * (flow.v_t * flow.v_t + w_eff * w_flow) / v_eff;
-            out.wake_power_w += lift * flow.v_t * (w_flow - w_eff) / v_eff;
+            out.drag_power_w += drag * (flow.v_t * ca + w_flow * sa);
+            out.wake_power_w += lift * ca * (w_flow - w_eff);
             out.angle_of_attack_rad += alpha * strip.width_m;
             span_sum += strip.width_m;
             out.strips.push(StripForces {
@@ -997,10 +1007,11 @@ impl Foil {
             });
         }
         let m = self.states_per_strip();
+        let (trig0, trig1) = (start.pitch_rad.sin_cos(), end.pitch_rad.sin_cos());
         for (j, strip) in strips.iter().enumerate() {
             let c = strip.chord_m;
-            let f0 = self.strip_flow(strip, start, &start.strips[j]);
-            let f1 = self.strip_flow(strip, end, &end.strips[j]);
+            let f0 = self.strip_flow(strip, start, &start.strips[j], trig0);
+            let f1 = self.strip_flow(strip, end, &end.strips[j], trig1);
             let rate = 0.5 * (Self::reduced_rate(&f0, c) + Self::reduced_rate(&f1, c));
             let ds = rate * dt;
             let x = &mut state[j * m..(j + 1) * m];

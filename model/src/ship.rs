@@ -30,7 +30,7 @@ use nalgebra::{DMatrix, DVector, Matrix4, Matrix6, Vector4};
 use num_complex::Complex64;
 
 mod foils;
-use foils::FoilCoupling;
+use foils::{FoilCoupling, FoilKinematics};
 pub use foils::{
     FoilPitch, PitchActuator, ShipFoil, ShipFoilOutput, SpringPitch, MAX_FOIL_PITCH_RAD,
 };
@@ -416,6 +416,8 @@ struct Dynamics<'a> {
     coupling: Option<&'a FoilCoupling>,
     /// The foils' pitch commands (rad), one per foil.
     pitch_commands: &'a [f64],
+    /// Foil wave kinematics precomputed at the RK4 stage times of the step.
+    foil_kinematics: &'a [(f64, FoilKinematics)],
 }
 
 /// Excitation sums at t, t + h/2 and t + h with one sin/cos per component: the later times
@@ -441,6 +443,27 @@ fn excitation_at_stages(
         }
     }
     [0, 1, 2].map(|k| (times[k], f[k].map(|v| v * waves.ramp(times[k]))))
+}
+
+/// Foil wave kinematics at the RK4 stage times t, t + h/2, t + h of a sub-step (the two
+/// middle stages share theirs); the previous sub-step's t + h is reused as this one's t
+/// (relabelled: the two times differ at most by rounding).
+fn foil_kinematics_at_stages(
+    coupling: &FoilCoupling,
+    waves: &WaveField,
+    t: f64,
+    h: f64,
+    cache: &mut Vec<(f64, FoilKinematics)>,
+) {
+    let start = match cache.pop() {
+        Some((_, k)) if !cache.is_empty() => k,
+        _ => coupling.wave_kinematics(waves, t),
+    };
+    cache.clear();
+    cache.push((t, start));
+    for ts in [t + 0.5 * h, t + h] {
+        cache.push((ts, coupling.wave_kinematics(waves, ts)));
+    }
 }
 
 impl Dynamics<'_> {
@@ -546,6 +569,7 @@ impl Ship {
             excitation_at_stages: None,
             coupling: self.coupling.as_ref(),
             pitch_commands: &self.pitch_commands,
+            foil_kinematics: &[],
         }
     }
 
@@ -637,8 +661,12 @@ impl Ship {
             conv.check_step(h)?;
         }
         let t_start = self.time_s;
+        let mut kinematics: Vec<(f64, FoilKinematics)> = Vec::with_capacity(3);
         for k in 0..n {
             let t = t_start + k as f64 * h;
+            if let Some(c) = &self.coupling {
+                foil_kinematics_at_stages(c, &self.waves, t, h, &mut kinematics);
+            }
             let dynamics = Dynamics {
                 linear: &self.linear,
                 channels: &self.channels,
@@ -654,6 +682,7 @@ impl Ship {
                 )),
                 coupling: self.coupling.as_ref(),
                 pitch_commands: &self.pitch_commands,
+                foil_kinematics: &kinematics,
             };
             self.rk4.step(&dynamics, t, &mut self.state, h);
             // The last sub-step lands exactly on the end of the interval.

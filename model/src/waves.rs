@@ -825,6 +825,19 @@ impl WaveProbe {
     pub fn position(&self) -> [f64; 3] {
         self.position
     }
+
+    /// Whether `other` has the same kinematics as this probe for every component of the field
+    /// (spatial factors equal to 1e-13 relative): e.g. points spaced along the wave crests of
+    /// a long-crested sea, such as the strips of a horizontal foil in head seas.
+    pub fn same_kinematics(&self, other: &WaveProbe) -> bool {
+        self.factors.len() == other.factors.len()
+            && self.factors.iter().zip(&other.factors).all(|(a, b)| {
+                let scale = 1e-13 * (1.0 + a.1.abs() + a.2.abs());
+                (a.0 - b.0).norm() <= 1e-13
+                    && (a.1 - b.1).abs() <= scale
+                    && (a.2 - b.2).abs() <= scale
+            })
+    }
 }
 
 /// Depth factors (cosh(k(z+h))/sinh(kh), sinh(k(z+h))/sinh(kh)) in overflow-free form

@@ -171,11 +171,10 @@ pub struct ShipFoilOutput {
 /// Running integrals per foil: thrust impulse, actuation, ship, wave and dissipated work.
 const FOIL_INTEGRALS: usize = 5;
 /// Fixed-point iterations on the accelerations: at most this many, stopping when the change
-/// is below `ACCELERATION_TOLERANCE` relative to the acceleration.
+/// is below `ACCELERATION_TOLERANCE` relative to the acceleration (far below the RK4 error of
+/// a step; the contraction per pass is ~1e-3 when the foil stalls, much smaller otherwise).
 const MAX_COUPLING_ITERATIONS: usize = 20;
-const ACCELERATION_TOLERANCE: f64 = 1e-12;
-
-const SWAY4: usize = 0;
+const ACCELERATION_TOLERANCE: f64 = 1e-10;
 
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct AttachedFoil {
@@ -192,16 +191,20 @@ pub(super) struct AttachedFoil {
     reference_lever_m: f64,
     /// Added pitch inertia of the whole foil, sum pi rho b^4 (1/8 + a^2) ds (kg m^2).
     added_pitch_inertia_kg_m2: f64,
-    /// Wave probes at the strips' pitch-axis points and at the active rule's reference point
-    /// (mean positions).
-    strip_probes: Vec<crate::waves::WaveProbe>,
-    reference_probe: crate::waves::WaveProbe,
+    /// Indices into `FoilCoupling::probes` of the wave probes at the strips' pitch-axis points,
+    /// then at the active rule's reference point (mean positions).
+    probe_indices: Vec<usize>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct FoilCoupling {
     foils: Vec<AttachedFoil>,
-    /// (M + A_inf + sum m_s phi phi^T)^{-1}, and the foil part sum m_s phi phi^T.
+    /// Distinct wave probes of all foils (points with the same kinematics share one).
+    probes: Vec<crate::waves::WaveProbe>,
+    /// (M + A_inf + M_f)^{-1}, and the foils' part M_f = -dQ/dxdd at rest: the normal added
+    /// mass sum m_s phi phi^T plus the acceleration dependence of the pitch-rate terms (the
+    /// active rule's rate), so that the fixed-point iteration only resolves what changes
+    /// with the state.
     inverse_mass: Matrix4<f64>,
     foil_mass: Matrix4<f64>,
     speed_m_s: f64,
@@ -232,6 +235,9 @@ struct FoilEvaluation {
     pitch_acceleration: f64,
 }
 
+/// Wave kinematics of each foil's probes (strips, then the reference point) at one time.
+pub(super) type FoilKinematics = Vec<Vec<crate::waves::WaveKinematics>>;
+
 /// Wave at the strips and at the active rule's reference point of one foil.
 struct FoilWaves {
     /// Relative inflow seen by each strip (the x velocity: wave minus the strip's surge).
@@ -259,20 +265,21 @@ impl FoilCoupling {
         solver_step_s: f64,
     ) -> Result<Self> {
         let (xg, zg) = (def.hull.mass.xg_m, def.hull.mass.zg_m);
-        let mut foil_mass = Matrix4::zeros();
         let mut attached = Vec::with_capacity(foils.len());
+        let mut probes = Vec::new();
         let mut offset = first_offset;
         for (i, f) in foils.into_iter().enumerate() {
             validate_ship_foil(&f, def, i + 1)?;
             check_spring_step(&f, i + 1, solver_step_s)?;
             let [xp, yp, zp] = f.pivot_m;
             let (x, z) = (xp - xg, zp - zg);
-            add_foil_mass(&mut foil_mass, &f, x, z);
             let n_lag = f.foil.n_states();
             let n_pitch = f.pitch_states();
             let vertical = f.vertical();
             let strips = &f.foil.geometry.strips;
-            let strip_probes = strips
+            let span = f.foil.geometry.planform.span_m;
+            let reference_lever_m = if vertical { 0.5 * span } else { 0.0 };
+            let probe_indices = strips
                 .iter()
                 .map(|st| {
                     let s = st.span_coordinate_m;
@@ -282,14 +289,12 @@ impl FoilCoupling {
                         waves.probe(xp, yp + s, zp)
                     }
                 })
+                .chain(std::iter::once(waves.probe(xp, yp, zp - reference_lever_m)))
+                .map(|p| distinct_probe(&mut probes, p))
                 .collect();
-            let span = f.foil.geometry.planform.span_m;
-            let reference_lever_m = if vertical { 0.5 * span } else { 0.0 };
-            let reference_probe = waves.probe(xp, yp, zp - reference_lever_m);
             let added_pitch_inertia_kg_m2 = f.foil.added_mass().pitch_kg_m2;
             attached.push(AttachedFoil {
-                strip_probes,
-                reference_probe,
+                probe_indices,
                 x_rel_g: x,
                 z_rel_g: z,
                 offset,
@@ -301,24 +306,69 @@ impl FoilCoupling {
             });
             offset += n_lag + n_pitch + FOIL_INTEGRALS;
         }
-        let inverse_mass =
-            (mass + foil_mass)
+        let mut coupling = Self {
+            foils: attached,
+            probes,
+            inverse_mass: Matrix4::zeros(),
+            foil_mass: Matrix4::zeros(),
+            speed_m_s: def.speed_m_s,
+            end: offset,
+        };
+        coupling.foil_mass = coupling.foil_mass_at_rest()?;
+        coupling.inverse_mass =
+            (mass + coupling.foil_mass)
                 .try_inverse()
                 .ok_or_else(|| ModelError::Numerical {
                     what: "ship mass matrix with foils".into(),
                     reason: "M + A_inf + foil added mass is singular".into(),
                 })?;
-        Ok(Self {
-            foils: attached,
-            inverse_mass,
-            foil_mass,
-            speed_m_s: def.speed_m_s,
-            end: offset,
-        })
+        Ok(coupling)
+    }
+
+    /// -dQ/dxdd of all foils with the ship at rest in calm water, by differences of the
+    /// (at rest linear) dependence on each acceleration: the normal added mass
+    /// sum m_s phi phi^T (phi the strip's mode vector, see the module docs) and the
+    /// acceleration dependence of the pitch-rate terms.
+    fn foil_mass_at_rest(&self) -> Result<Matrix4<f64>> {
+        let mut y = vec![0.0; self.end];
+        self.reset_states(&mut y);
+        let generalized = |xdd: &[f64; 4]| -> Result<Vector4<f64>> {
+            let mut q = Vector4::zeros();
+            for f in &self.foils {
+                let e = f.evaluate(self.speed_m_s, &y, xdd, &f.calm_waves(), 0.0, 0.0)?;
+                q += Vector4::from(e.generalized);
+            }
+            Ok(q)
+        };
+        let q0 = generalized(&[0.0; 4])?;
+        let delta = 1e-3;
+        let mut m = Matrix4::zeros();
+        for j in 0..4 {
+            let mut xdd = [0.0; 4];
+            xdd[j] = delta;
+            let column = (generalized(&xdd)? - q0) / -delta;
+            m.set_column(j, &column);
+        }
+        Ok(m)
     }
 
     pub(super) fn foil_count(&self) -> usize {
         self.foils.len()
+    }
+
+    /// Wave kinematics at every foil's probes at time `t` (one sin/cos per wave component,
+    /// each distinct probe once).
+    pub(super) fn wave_kinematics(&self, waves: &WaveField, t: f64) -> FoilKinematics {
+        let wt = waves.wave_time(t);
+        let distinct: Vec<_> = self
+            .probes
+            .iter()
+            .map(|p| waves.probe_kinematics(p, &wt))
+            .collect();
+        self.foils
+            .iter()
+            .map(|f| f.probe_indices.iter().map(|&i| distinct[i]).collect())
+            .collect()
     }
 
     /// Lag states at rest, pitch at its start (spring neutral, actuator at 0) and zero
@@ -357,37 +407,6 @@ impl FoilCoupling {
         if solved.foils.len() != self.foils.len() {
             dydt[8..self.end].fill(f64::NAN);
         }
-    }
-}
-
-/// Adds sum m_s phi phi^T of foil `f` (levers x = x_p - xG, z = z_p - zG) to `m`.
-fn add_foil_mass(m: &mut Matrix4<f64>, f: &ShipFoil, x: f64, z: f64) {
-    let am = f.foil.added_mass();
-    let m0 = am.normal_kg;
-    let (s1, s2) = (am.normal_span_moment_kg_m, am.normal_span_inertia_kg_m2);
-    let (h, r, p) = (HEAVE4, ROLL4, PITCH4);
-    if f.vertical() {
-        // phi = (1, 0, -(z + s), 0).
-        let m1 = -(z * m0 + s1);
-        let m2 = z * z * m0 + 2.0 * z * s1 + s2;
-        m[(SWAY4, SWAY4)] += m0;
-        m[(SWAY4, r)] += m1;
-        m[(r, SWAY4)] += m1;
-        m[(r, r)] += m2;
-    } else {
-        // phi = (0, 1, y_p + s, -x).
-        let yp = f.pivot_m[1];
-        let m1 = yp * m0 + s1;
-        let m2 = yp * yp * m0 + 2.0 * yp * s1 + s2;
-        m[(h, h)] += m0;
-        m[(h, r)] += m1;
-        m[(r, h)] += m1;
-        m[(r, r)] += m2;
-        m[(h, p)] -= x * m0;
-        m[(p, h)] -= x * m0;
-        m[(r, p)] -= x * m1;
-        m[(p, r)] -= x * m1;
-        m[(p, p)] += x * x * m0;
     }
 }
 
@@ -434,6 +453,20 @@ fn validate_ship_foil(f: &ShipFoil, def: &ShipDefinition, number: usize) -> Resu
     Ok(())
 }
 
+/// Index of `probe` in `probes`, added unless a probe with the same kinematics is there.
+fn distinct_probe(
+    probes: &mut Vec<crate::waves::WaveProbe>,
+    probe: crate::waves::WaveProbe,
+) -> usize {
+    match probes.iter().position(|p| p.same_kinematics(&probe)) {
+        Some(i) => i,
+        None => {
+            probes.push(probe);
+            probes.len() - 1
+        }
+    }
+}
+
 /// RK4 resolves a spring foil's pitch oscillation only if omega h stays well inside its
 /// stability limit (2.8 for an undamped oscillator): omega = sqrt(k / (I_p + I_a)), h the
 /// solver step; refuse omega h > 2 rather than integrate a blow-up.
@@ -472,11 +505,10 @@ impl AttachedFoil {
         }
     }
 
-    /// Wave kinematics at the strips' pitch-axis points and at the reference point (mean
-    /// positions in the ship frame, linear), with the submergence below the instantaneous
-    /// surface. The strip's axial inflow also carries its fore-aft velocity from the ship's
-    /// pitch, (z - zG) pitch rate.
-    fn waves(&self, waves: &WaveField, wt: &crate::waves::WaveTime, y: &[f64]) -> FoilWaves {
+    /// The waves the strips see for the kinematics `kin` (from `wave_kinematics`) and the
+    /// ship state `y`: the submergence below the instantaneous surface, and the axial inflow
+    /// carrying the strip's fore-aft velocity from the ship's pitch, (z - zG) pitch rate.
+    fn waves(&self, kin: &[crate::waves::WaveKinematics], y: &[f64]) -> FoilWaves {
         let [_, yp, zp] = self.foil.pivot_m;
         let vertical = self.vertical();
         // The foil normal: ship y for a vertical foil, z for a horizontal one.
@@ -485,10 +517,9 @@ impl AttachedFoil {
         let mut wave_velocity_x = Vec::with_capacity(strips.len());
         let strips = strips
             .iter()
-            .zip(&self.strip_probes)
-            .map(|(st, probe)| {
+            .zip(kin)
+            .map(|(st, k)| {
                 let s = st.span_coordinate_m;
-                let k = waves.probe_kinematics(probe, wt);
                 let (ys, zs) = if vertical { (yp, zp + s) } else { (yp + s, zp) };
                 let z_now =
                     zs + crate::dof::vertical_displacement(y[1], y[2], y[3], self.x_rel_g, ys);
@@ -502,12 +533,35 @@ impl AttachedFoil {
                 }
             })
             .collect();
-        let k = waves.probe_kinematics(&self.reference_probe, wt);
+        let reference = kin.last().copied().unwrap_or_default();
         FoilWaves {
             strips,
             wave_velocity_x,
-            reference_normal_velocity: k.velocity_m_s[n_axis],
-            reference_normal_acceleration: k.acceleration_m_s2[n_axis],
+            reference_normal_velocity: reference.velocity_m_s[n_axis],
+            reference_normal_acceleration: reference.acceleration_m_s2[n_axis],
+        }
+    }
+
+    /// Calm deep water at the strips' mean positions.
+    fn calm_waves(&self) -> FoilWaves {
+        let [_, _, zp] = self.foil.pivot_m;
+        let vertical = self.vertical();
+        let strips: Vec<crate::foil::StripWave> = self
+            .foil
+            .foil
+            .geometry
+            .strips
+            .iter()
+            .map(|st| crate::foil::StripWave {
+                submergence_m: -(zp + if vertical { st.span_coordinate_m } else { 0.0 }),
+                ..crate::foil::StripWave::calm_deep()
+            })
+            .collect();
+        FoilWaves {
+            wave_velocity_x: vec![0.0; strips.len()],
+            strips,
+            reference_normal_velocity: 0.0,
+            reference_normal_acceleration: 0.0,
         }
     }
 
@@ -716,13 +770,21 @@ impl Dynamics<'_> {
             }
             base[i] = r;
         }
-        // One sin/cos per wave component for all strips of all foils (probes hold the spatial
-        // factors).
-        let wt = self.waves.wave_time(t);
+        // Kinematics at the RK4 stage times come from the step's cache (they depend on time
+        // only); one sin/cos per wave component otherwise.
+        let computed;
+        let kinematics = match self.foil_kinematics.iter().find(|(ts, _)| *ts == t) {
+            Some((_, k)) => k,
+            None => {
+                computed = c.wave_kinematics(self.waves, t);
+                &computed
+            }
+        };
         let waves: Vec<FoilWaves> = c
             .foils
             .iter()
-            .map(|f| f.waves(self.waves, &wt, y))
+            .zip(kinematics)
+            .map(|(f, k)| f.waves(k, y))
             .collect();
         let command = |i: usize| self.pitch_commands.get(i).copied().unwrap_or(0.0);
         let mut xdd = [0.0; 4];
@@ -748,10 +810,14 @@ impl Dynamics<'_> {
             xdd = [next[0], next[1], next[2], next[3]];
             if !(change > ACCELERATION_TOLERANCE * size) && !(pitch_change > ACCELERATION_TOLERANCE)
             {
-                break;
+                // The forces of this pass belong to accelerations within the tolerance.
+                return CoupledSolution {
+                    acceleration: xdd,
+                    foils: evaluations,
+                };
             }
         }
-        // Foil forces consistent with the final accelerations.
+        // Not converged in MAX_COUPLING_ITERATIONS: forces consistent with the last iterate.
         evaluations.clear();
         for (i, (f, w)) in c.foils.iter().zip(&waves).enumerate() {
             let Ok(e) = f.evaluate(c.speed_m_s, y, &xdd, w, pitch_acc[i], command(i)) else {
