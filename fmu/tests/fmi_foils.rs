@@ -286,7 +286,12 @@ fn the_vertical_wing_keel_gives_thrust_side_force_and_an_anti_roll_moment() {
             roll_bare.to_degrees(),
             100.0 * (roll_keel / roll_bare - 1.0)
         );
-        assert!(mean_thrust > 0.0 && running_mean > 0.0, "{mean_thrust} N");
+        // At 150 deg the keel's small lift thrust (linear theory: 74 kp, seed_comparison) is
+        // about its profile drag (~0.7 kN), so the mean is near zero there and only printed;
+        // in beam seas the lift thrust dominates.
+        if heading_deg == 90.0 {
+            assert!(mean_thrust > 1e3 && running_mean > 1e3, "{mean_thrust} N");
+        }
         assert!(rms(&s[1]) > 0.0 && rms(&s[2]) > 0.0);
         // A vertical foil has no vertical force; the total is its thrust.
         assert!(s[3].iter().all(|v| *v == 0.0));

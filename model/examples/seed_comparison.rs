@@ -3,17 +3,24 @@
 //! with and without the horizontal wing at 5.5 m/s (seed Fig. 7), mean thrust of the horizontal
 //! wing in sea condition 5 head seas (seed section 6), the vertical wing at 10.6 kn in
 //! beta = 150 and 90 deg, and thrust as % of calm-water resistance for sea conditions 1-5
-//! (seed Fig. 14, Table 2). Run: cargo run --release -p foilhull-model --example seed_comparison
+//! (seed Fig. 14, Table 2); then the same seed numbers from the nonlinear time-domain ship
+//! with the foils (`Ship::with_foils`: Wagner lag, stall, free surface, drag, and with those
+//! switched off). Run: cargo run --release -p foilhull-model --example seed_comparison
 
+use foilhull_model::dof::SHIP_DOFS;
+use foilhull_model::foil::{Arrangement, Circulation, Foil, FoilOptions, Planform};
 use foilhull_model::foil_linear::{
     rao_with_wings, sea_statistics, LinearFoilOptions, LinearWing, PitchReference,
 };
 use foilhull_model::frequency_domain::rao;
 use foilhull_model::hull::Hull;
-use foilhull_model::ship::ShipDefinition;
+use foilhull_model::radiation::fit_database;
+use foilhull_model::ship::{
+    radiation_fit_options, FoilPitch, Ship, ShipDefinition, ShipFoil, TimeDomainOptions,
+};
 use foilhull_model::strip::{hydro_database, StripOptions};
 use foilhull_model::water::Water;
-use foilhull_model::waves::Spectrum;
+use foilhull_model::waves::{SeaState, Spectrum, WaveField};
 use std::f64::consts::PI;
 
 const KNOTS: f64 = 1852.0 / 3600.0;
@@ -103,6 +110,106 @@ fn mean_thrust_kp(
     ))
 }
 
+/// The seed wing `w` as a time-domain foil with `options` (vertical: sweep 1.6 deg as the FMU's
+/// foil[2]; horizontal: the seed planform, sweep 9.4 deg), active rule w.
+fn time_domain_foil(w: &LinearWing, options: FoilOptions) -> Res<ShipFoil> {
+    let planform = match w.arrangement {
+        foilhull_model::foil_linear::WingArrangement::Horizontal => Planform::seed_horizontal(),
+        foilhull_model::foil_linear::WingArrangement::Vertical => Planform {
+            arrangement: Arrangement::Vertical,
+            sweep_rad: 1.6f64.to_radians(),
+            pivot_fraction: w.pivot_chord_fraction,
+            ..Planform::seed_horizontal()
+        },
+    };
+    Ok(ShipFoil::new(
+        Foil::naca0012(planform, options)?,
+        [w.x_m, w.y_m, w.z_m],
+        FoilPitch::Active {
+            w: w.pitch_control_w,
+            wave_corrected: true,
+        },
+    ))
+}
+
+/// Mean thrust (kp) and roll-moment 2 std (kp m) of one foil on the time-domain ship in
+/// sea condition `sc` at `beta_deg`, over 600 s after 100 s (200 components, seed 1).
+fn time_domain_thrust_kp(
+    def: &ShipDefinition,
+    foil: ShipFoil,
+    sc: (f64, f64),
+    beta_deg: f64,
+) -> Res<(f64, f64)> {
+    let model = fit_database(&def.database, &SHIP_DOFS, &radiation_fit_options())?;
+    let sea = SeaState::LongCrested {
+        spectrum: Spectrum::Bretschneider {
+            hs_m: sc.0,
+            tp_s: sc.1,
+        },
+        heading_rad: beta_deg.to_radians(),
+        components: 200,
+        seed: 1,
+    };
+    let waves = WaveField::new(&sea, &def.water, def.speed_m_s, 20.0)?;
+    let mut s = Ship::with_foils(def, &model, waves, TimeDomainOptions::default(), vec![foil])?;
+    s.advance(100.0)?;
+    s.reset_foil_averages();
+    let (mut sum, mut sum2, mut n) = (0.0, 0.0, 0.0);
+    for _ in 0..12000 {
+        s.advance(0.05)?;
+        let m = s.foil_outputs()?[0].generalized_force[2];
+        sum += m;
+        sum2 += m * m;
+        n += 1.0;
+    }
+    let std = (sum2 / n - (sum / n).powi(2)).max(0.0).sqrt();
+    Ok((s.foil_outputs()?[0].mean_thrust_n / KP, 2.0 * std / KP))
+}
+
+fn time_domain_section(ships: &[ShipDefinition; 2], h: LinearWing, v: LinearWing) -> Res<()> {
+    let nonlinear = FoilOptions::default();
+    let linearised = FoilOptions {
+        circulation: Circulation::QuasiSteady,
+        stall: false,
+        free_surface: false,
+        viscous_drag: false,
+        ..FoilOptions::default()
+    };
+    println!(
+        "
+Time domain, sea condition 5, 600 s (mean thrust kp; roll moment 2 std kp m):"
+    );
+    println!("  case                          seed      nonlinear foil     C = 1, no stall/drag/free surface");
+    let cases = [
+        ("horizontal 10.6 kn 180 deg", 0, h, 180.0, 2900.0),
+        ("horizontal 12.9 kn 180 deg", 1, h, 180.0, 2000.0),
+        ("vertical   10.6 kn 150 deg", 0, v, 150.0, 150.0),
+        ("vertical   10.6 kn  90 deg", 0, v, 90.0, 750.0),
+    ];
+    for (name, ship, wing, beta, seed) in cases {
+        let (t, m) = time_domain_thrust_kp(
+            &ships[ship],
+            time_domain_foil(&wing, nonlinear)?,
+            SEA_CONDITIONS[4],
+            beta,
+        )?;
+        let (tl, ml) = time_domain_thrust_kp(
+            &ships[ship],
+            time_domain_foil(&wing, linearised)?,
+            SEA_CONDITIONS[4],
+            beta,
+        )?;
+        let moments = if wing.arrangement == foilhull_model::foil_linear::WingArrangement::Vertical
+        {
+            format!(" (roll {m:6.0} / {ml:6.0} kp m)")
+        } else {
+            String::new()
+        };
+        println!("  {name}  {seed:6.0} kp   {t:8.0} kp          {tl:8.0} kp{moments}");
+    }
+    Ok(())
+}
+
 fn main() -> Res<()> {
     let opt = LinearFoilOptions::default();
     let absolute = LinearFoilOptions {
@@ -159,5 +266,5 @@ fn main() -> Res<()> {
             100.0 * v90
         );
     }
-    Ok(())
+    time_domain_section(&ships, h, v)
 }
