@@ -10,8 +10,9 @@
 //!   (reference/foil-notes.md section 2);
 //! - 3D factor AR/(AR + 2) chi (core seed eq. 14), free-surface factor from the submergence
 //!   (image vortex, high-Froude limit, notes section 5), no force on an emerged strip;
-//! - a smooth static polar with stall and flat-plate post-stall, optionally lagged by a one-state
-//!   Oye dynamic-stall model, and profile, skin-friction and induced drag.
+//! - a smooth static polar with stall and flat-plate post-stall, optionally lagged by a
+//!   dynamic-stall model (Oye, one state; or Hansen-Gaunaa-Madsen, pressure lag and separation),
+//!   and profile, skin-friction and induced drag.
 //!
 //! Frame of a foil (the "section frame"): x forward (ship x), n the foil normal: up (ship +z)
 //! for a horizontal foil, port (ship +y) for a vertical foil. The chord angle `theta` is
@@ -408,6 +409,13 @@ pub enum DynamicStall {
     /// Oye: one state per strip, the attached fraction f lags f_st(alpha_E):
     /// df/dt = (f_st - f)/(tau T_u), T_u = c/(2V); tau in reduced time (HGM/AeroDyn T_f0 = 3).
     Oye { tau: f64 },
+    /// Hansen-Gaunaa-Madsen (AeroDyn UAMod 4, notes section 6): two states per strip on top
+    /// of the Wagner ones, the pressure-lagged angle alpha_F (d alpha_F/dt = (alpha_E -
+    /// alpha_F)/(t_p T_u), the lag of the lift C_L^p = C_La alpha_E in angle form) and the
+    /// separation f (df/dt = (f_st(alpha_F) - f)/(t_f T_u)); C_L = f C_La alpha_E + (1 - f)
+    /// C_L,fs(alpha_E) with this polar's fully separated C_L,fs = sin 2 alpha. Typical t_p 1.7,
+    /// t_f 3 (reduced time). With t_p -> 0 it is Oye with tau = t_f.
+    Hgm { t_p: f64, t_f: f64 },
 }
 
 /// Response of the circulatory lift to the wave orbital velocity.
@@ -719,8 +727,15 @@ impl Foil {
         in_range("foil.stallAngle", polar.stall_angle_rad, 1e-3, 0.5 * PI)?;
         positive("foil.stallWidth", polar.stall_width_rad)?;
         in_range("foil.thickness", polar.thickness_ratio, 0.0, 0.4)?;
-        if let DynamicStall::Oye { tau } = options.dynamic_stall {
-            positive("foil.dynamicStallTau", tau)?;
+        match options.dynamic_stall {
+            DynamicStall::Off => {}
+            DynamicStall::Oye { tau } => {
+                positive("foil.dynamicStallTau", tau)?;
+            }
+            DynamicStall::Hgm { t_p, t_f } => {
+                positive("foil.dynamicStallTp", t_p)?;
+                positive("foil.dynamicStallTf", t_f)?;
+            }
         }
         Ok(Foil {
             geometry,
@@ -742,6 +757,7 @@ impl Foil {
         let stall = match self.options.dynamic_stall {
             DynamicStall::Off => 0,
             DynamicStall::Oye { .. } => 1,
+            DynamicStall::Hgm { .. } => 2,
         };
         self.lag_states_per_strip() + stall
     }
@@ -779,7 +795,7 @@ impl Foil {
     pub fn initial_state(&self) -> Vec<f64> {
         let m = self.states_per_strip();
         let mut x = vec![0.0; self.n_states()];
-        if let DynamicStall::Oye { .. } = self.options.dynamic_stall {
+        if self.options.dynamic_stall != DynamicStall::Off {
             for j in 0..self.geometry.strips.len() {
                 x[j * m + m - 1] = 1.0;
             }
@@ -902,15 +918,22 @@ impl Foil {
             }
             let alpha = w_eff.atan2(flow.v_t);
             let v_eff2 = flow.v_t * flow.v_t + w_eff * w_eff;
-            let f_static = if self.options.stall {
-                self.polar.attached_fraction(alpha)
-            } else {
-                1.0
+            let f_static = |a: f64| {
+                if self.options.stall {
+                    self.polar.attached_fraction(a)
+                } else {
+                    1.0
+                }
             };
             let f = match self.options.dynamic_stall {
-                DynamicStall::Off => f_static,
+                DynamicStall::Off => f_static(alpha),
                 DynamicStall::Oye { tau } => {
-                    dx[m - 1] = rate / tau * (f_static - x[m - 1]);
+                    dx[m - 1] = rate / tau * (f_static(alpha) - x[m - 1]);
+                    x[m - 1].clamp(0.0, 1.0)
+                }
+                DynamicStall::Hgm { t_p, t_f } => {
+                    dx[m - 2] = rate / t_p * (alpha - x[m - 2]);
+                    dx[m - 1] = rate / t_f * (f_static(x[m - 2]) - x[m - 1]);
                     x[m - 1].clamp(0.0, 1.0)
                 }
             };
@@ -1030,17 +1053,29 @@ impl Foil {
                     x[2 + i] = exact_lag_step(x[2 + i], KUESSNER_A[i], bds, f0.w_gust, f1.w_gust);
                 }
             }
-            if let DynamicStall::Oye { tau } = self.options.dynamic_stall {
-                let alpha1 = alpha_at(x, &f1);
-                let (fs0, fs1) = if self.options.stall {
-                    (
-                        self.polar.attached_fraction(alpha0),
-                        self.polar.attached_fraction(alpha1),
-                    )
+            let f_static = |a: f64| {
+                if self.options.stall {
+                    self.polar.attached_fraction(a)
                 } else {
-                    (1.0, 1.0)
-                };
-                x[m - 1] = exact_lag_step(x[m - 1], 1.0, ds / tau, fs0, fs1);
+                    1.0
+                }
+            };
+            match self.options.dynamic_stall {
+                DynamicStall::Off => {}
+                DynamicStall::Oye { tau } => {
+                    let alpha1 = alpha_at(x, &f1);
+                    let (fs0, fs1) = (f_static(alpha0), f_static(alpha1));
+                    x[m - 1] = exact_lag_step(x[m - 1], 1.0, ds / tau, fs0, fs1);
+                }
+                DynamicStall::Hgm { t_p, t_f } => {
+                    // Pressure lag first (alpha_E linear over the step), then the separation
+                    // driven by f_st of the lagged angle at both ends.
+                    let alpha1 = alpha_at(x, &f1);
+                    let lagged0 = x[m - 2];
+                    x[m - 2] = exact_lag_step(lagged0, 1.0, ds / t_p, alpha0, alpha1);
+                    let (fs0, fs1) = (f_static(lagged0), f_static(x[m - 2]));
+                    x[m - 1] = exact_lag_step(x[m - 1], 1.0, ds / t_f, fs0, fs1);
+                }
             }
         }
         Ok(())

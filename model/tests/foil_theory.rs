@@ -356,8 +356,13 @@ fn free_surface_factor_and_emergence() {
 
 #[test]
 fn rk4_on_state_derivatives_matches_exact_update() {
+    rk4_matches_exact_update(DynamicStall::Oye { tau: 3.0 });
+    rk4_matches_exact_update(DynamicStall::Hgm { t_p: 1.7, t_f: 3.0 });
+}
+
+fn rk4_matches_exact_update(dynamic_stall: DynamicStall) {
     let options = FoilOptions {
-        dynamic_stall: DynamicStall::Oye { tau: 3.0 },
+        dynamic_stall,
         ..FoilOptions::default()
     };
     let foil = Foil::naca0012(Planform::seed_horizontal(), options).unwrap();
@@ -436,4 +441,112 @@ fn oye_dynamic_stall_relaxes_to_the_static_polar() {
     let l_inf = foil.evaluate(&x, &inp).unwrap().lift_n;
     assert!((l_inf / q - p.lift(alpha)).abs() < 1e-9);
     assert!(l0 > 2.0 * l_inf, "dynamic overshoot {l0} vs static {l_inf}");
+}
+
+/// Lift history of a 2D section pitching about c/4 through stall, alpha = 12 + 10 sin(w t)
+/// deg at k = w b / U = 0.1, with the exact state update (one period after one to settle).
+fn pitching_through_stall(dynamic_stall: DynamicStall) -> Vec<(f64, f64)> {
+    let options = FoilOptions {
+        stall: true,
+        dynamic_stall,
+        ..FoilOptions::linear_2d(RHO)
+    };
+    let foil = section(0.25, options);
+    let (u, b, k) = (2.0, 0.5, 0.1);
+    let w = k * u / b;
+    let mk = |t: f64| {
+        let (s, c) = (w * t).sin_cos();
+        let a = 10f64.to_radians();
+        input(
+            u,
+            (0.0, 0.0, 0.0),
+            (12f64.to_radians() + a * s, a * w * c, -a * w * w * s),
+            0.0,
+        )
+    };
+    let period = 2.0 * PI / w;
+    let dt = period / 2000.0;
+    let mut x = foil.initial_state();
+    let mut out = Vec::new();
+    for i in 0..4000 {
+        let t = i as f64 * dt;
+        foil.advance_states(&mut x, &mk(t), &mk(t + dt), dt)
+            .unwrap();
+        if i >= 2000 {
+            let cl = foil.evaluate(&x, &mk(t + dt)).unwrap().lift_n / (0.5 * RHO * u * u);
+            out.push((mk(t + dt).pitch_rad, cl));
+        }
+    }
+    out
+}
+
+/// HGM dynamic stall: with a vanishing pressure lag t_p it is Oye with tau = t_f (second
+/// method); with t_p = 1.7 it delays the stall further, so its lift overshoot above the static
+/// C_Lmax is larger than Oye's; both show the dynamic-stall hysteresis (lift on the upstroke
+/// above the downstroke at the mean angle).
+#[test]
+fn hgm_dynamic_stall_reduces_to_oye_and_delays_stall() {
+    let static_max = (0..400)
+        .map(|i| StaticPolar::naca0012().lift(0.5 * i as f64 / 400.0))
+        .fold(0.0, f64::max);
+    let oye = pitching_through_stall(DynamicStall::Oye { tau: 3.0 });
+    let hgm0 = pitching_through_stall(DynamicStall::Hgm {
+        t_p: 1e-6,
+        t_f: 3.0,
+    });
+    let hgm = pitching_through_stall(DynamicStall::Hgm { t_p: 1.7, t_f: 3.0 });
+    let worst = oye
+        .iter()
+        .zip(&hgm0)
+        .map(|(a, b)| (a.1 - b.1).abs())
+        .fold(0.0, f64::max);
+    let max = |h: &[(f64, f64)]| h.iter().map(|p| p.1).fold(f64::MIN, f64::max);
+    // Upstroke and downstroke C_L at the mean angle (12 deg): quarter and three quarters.
+    let hysteresis = |h: &[(f64, f64)]| h[0].1 - h[h.len() / 2].1;
+    println!(
+        "static C_Lmax {static_max:.3}; C_Lmax Oye {:.3}, HGM {:.3}; |Oye - HGM(t_p -> 0)| {worst:.2e}; \
+         upstroke - downstroke at 12 deg: Oye {:.3}, HGM {:.3}",
+        max(&oye),
+        max(&hgm),
+        hysteresis(&oye),
+        hysteresis(&hgm)
+    );
+    assert!(worst < 1e-4, "{worst}");
+    assert!(max(&oye) > static_max && max(&hgm) > max(&oye));
+    assert!(hysteresis(&oye) > 0.0 && hysteresis(&hgm) > hysteresis(&oye));
+}
+
+#[test]
+fn hgm_dynamic_stall_relaxes_to_the_static_polar() {
+    let options = FoilOptions {
+        stall: true,
+        dynamic_stall: DynamicStall::Hgm { t_p: 1.7, t_f: 3.0 },
+        ..FoilOptions::linear_2d(RHO)
+    };
+    let foil = section(0.25, options);
+    let (u, alpha) = (2.0, 25f64.to_radians());
+    let inp = input(u, (0.0, 0.0, 0.0), (alpha, 0.0, 0.0), 0.0);
+    let mut x = foil.initial_state();
+    for _ in 0..2000 {
+        foil.advance_states(&mut x, &inp, &inp, 0.1).unwrap();
+    }
+    let lift = foil.evaluate(&x, &inp).unwrap().lift_n / (0.5 * RHO * u * u);
+    let static_lift = foil.polar.lift(alpha);
+    assert!((lift - static_lift).abs() < 1e-9, "{lift} vs {static_lift}");
+    // Bad time constants are refused by name.
+    for (t_p, t_f, name) in [
+        (0.0, 3.0, "foil.dynamicStallTp"),
+        (1.7, f64::NAN, "foil.dynamicStallTf"),
+    ] {
+        let e = Foil::naca0012(
+            Planform::seed_horizontal(),
+            FoilOptions {
+                dynamic_stall: DynamicStall::Hgm { t_p, t_f },
+                ..FoilOptions::default()
+            },
+        )
+        .expect_err("must fail")
+        .to_string();
+        assert!(e.contains(name), "{e}");
+    }
 }

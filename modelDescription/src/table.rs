@@ -490,7 +490,7 @@ fn foil_slot_variables(slot: usize) -> Vec<Variable> {
         p("waveCorrected", FoilParam::WaveCorrected, Start::Boolean(true), None, None, None, None, "the active pitch rule of pitchMode 1 includes the wave's normal orbital velocity at the reference point (second seed eq. 3.5); false: theta = w atan(hd/U) (core seed eq. 2)"),
         p("unsteady", FoilParam::Unsteady, Start::Boolean(true), None, None, None, None, "unsteady circulation (Wagner and Kuessner lag states: Theodorsen C(k) for harmonic motion); false: quasi-steady, C(k) = S(k) = 1 (the core seed's linear theory)"),
         p("stall", FoilParam::Stall, Start::Boolean(true), None, None, None, None, "NACA 0012 static polar with stall and post-stall; false: the attached lift line at every angle"),
-        p("dynamicStall", FoilParam::DynamicStall, Start::Boolean(false), None, None, None, None, "Oye dynamic stall (attached fraction lagging with tau = 3 in reduced time); false: static polar (only with stall)"),
+        p("dynamicStall", FoilParam::DynamicStall, Start::Boolean(false), None, None, None, None, "Hansen-Gaunaa-Madsen dynamic stall (pressure lag T_p = 1.7, separation lag T_f = 3 in reduced time); false: static polar (only with stall)"),
         p("freeSurface", FoilParam::FreeSurface, Start::Boolean(true), None, None, None, None, "free-surface factor on the lift from each strip's submergence (the loss of lift of an emerged strip is always applied)"),
     ];
     v.push(Variable {
