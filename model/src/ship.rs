@@ -499,11 +499,9 @@ impl Dynamics<'_> {
         mu
     }
 
-    /// Accelerations from positions, velocities and memory (the rigid-body equation).
-    fn acceleration(&self, t: f64, y: &[f64]) -> [f64; 4] {
-        if let Some(c) = self.coupling {
-            return self.coupled(c, t, y).acceleration;
-        }
+    /// Right-hand side of the rigid-body equation without the foils: F_exc + F_ext - mu -
+    /// B xd - C x.
+    fn hull_force(&self, t: f64, y: &[f64]) -> Vector4<f64> {
         let fe = self.excitation_force(t);
         let mu = self.memory_force(t, y);
         let l = self.linear;
@@ -515,7 +513,15 @@ impl Dynamics<'_> {
             }
             rhs[i] = r;
         }
-        let acc = l.inverse_mass * rhs;
+        rhs
+    }
+
+    /// Accelerations from positions, velocities and memory (the rigid-body equation).
+    fn acceleration(&self, t: f64, y: &[f64]) -> [f64; 4] {
+        if let Some(c) = self.coupling {
+            return self.coupled(c, t, y).acceleration;
+        }
+        let acc = self.linear.inverse_mass * self.hull_force(t, y);
         [acc[0], acc[1], acc[2], acc[3]]
     }
 }

@@ -759,17 +759,7 @@ impl Dynamics<'_> {
             acceleration: [f64::NAN; 4],
             foils: Vec::new(),
         };
-        let fe = self.excitation_force(t);
-        let mu = self.memory_force(t, y);
-        let l = self.linear;
-        let mut base = Vector4::zeros();
-        for i in 0..4 {
-            let mut r = fe[i] + self.external_force[i] - mu[i];
-            for j in 0..4 {
-                r -= l.damping[(i, j)] * y[4 + j] + l.stiffness[(i, j)] * y[j];
-            }
-            base[i] = r;
-        }
+        let base = self.hull_force(t, y);
         // Kinematics at the RK4 stage times come from the step's cache (they depend on time
         // only); one sin/cos per wave component otherwise.
         let computed;
