@@ -7,14 +7,16 @@
 //! both produce, and the STF speed terms), `roll_damping` (viscous roll damping), `radiation`
 //! (Cummins memory: retardation, fitted state space, convolution), `waves`, `ship` and
 //! `integrator` (time domain), `frequency_domain` (RAOs, spectra, natural frequencies).
-//! `foil` (the unsteady time-domain foil: Wagner states, added mass, polar with stall,
-//! free surface) and `foil_linear` (the core seed's linearised wing terms, eqs. 14-35, in the
-//! frequency domain). Sign conventions live in `dof`, water properties and the dispersion
+//! `foil` (the unsteady time-domain foil: Wagner states, added mass, polar with stall and
+//! dynamic stall, free surface, drag), the foils on the ship (`ship::ShipFoil`,
+//! `Ship::with_foils`: horizontal and vertical, fixed, active, spring or commanded pitch) and
+//! `foil_linear` (the core seed's linearised wing terms, eqs. 14-35, in the frequency domain). Sign conventions live in `dof`, water properties and the dispersion
 //! relation in `water`.
 //!
 //! A typical use: `Hull::default_ship()` -> `strip::hydro_database` (or
 //! `wamit::read_database`) -> `ship::ShipDefinition::new` -> `frequency_domain::rao`, or
-//! `radiation::fit_database` + `waves::WaveField::new` -> `ship::Ship::new` and `advance`.
+//! `radiation::fit_database` + `waves::WaveField::new` -> `ship::Ship::new` (or
+//! `Ship::with_foils`) and `advance`, `foil_outputs`.
 
 // `!(x > 0.0)` is the NaN-rejecting comparison this crate uses on purpose.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]

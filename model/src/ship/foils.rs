@@ -11,11 +11,15 @@
 //! pitch (z - zG) T, and, for a horizontal foil, the moment the pitch mechanism transmits: the
 //! water's pivot moment M_p for a held pitch (fixed, active, command), the spring and damper
 //! moment for a spring foil (a vertical foil's pivot moment is a yaw moment, outside the four
-//! dofs). The foil's normal added mass sum m_s phi phi^T joins M + A_inf on the left-hand side;
-//! the rest of the acceleration dependence (wetted fraction, cos theta, pitch-rate and
-//! pitch-acceleration terms, the active rule's rate, a spring foil's pitch acceleration) is
-//! resolved by a fixed-point iteration on the accelerations at each evaluation, which converges
-//! at the ratio of those small terms to the inertias.
+//! dofs). The foils' dependence on the ship's accelerations at rest, -dQ/dxdd (the normal
+//! added mass sum m_s phi phi^T and the active rule's rate terms), joins M + A_inf on the
+//! left-hand side; what changes with the state (wetted fraction, cos theta, stall, a spring
+//! foil's pitch acceleration) is resolved by a fixed-point iteration on the accelerations at
+//! each evaluation, which converges at the ratio of those terms to the ship's inertia. The
+//! surge of a strip from the ship's pitch, (z - zG) pitch rate, is in its axial inflow.
+//!
+//! The wave kinematics at the strips depend on time only (mean positions, linear waves): they
+//! are computed once per RK4 stage time and once per distinct point.
 //!
 //! Pitch. The chord angle relative to the hull theta_rel is fixed, set by the active rule,
 //! a state of the actuator (command mode: theta_rel) or a degree of freedom (spring: theta_rel
