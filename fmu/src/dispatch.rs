@@ -146,6 +146,8 @@ fn foil_output(
         FoilOut::WavePower => f.wave_power_w,
         FoilOut::MeanShipPower => f.mean_ship_power_w,
         FoilOut::MeanWavePower => f.mean_wave_power_w,
+        FoilOut::DissipatedPower => f.dissipated_power_w,
+        FoilOut::MeanDissipatedPower => f.mean_dissipated_power_w,
     })
 }
 

@@ -184,6 +184,8 @@ fn the_default_wing_runs_with_finite_outputs_and_positive_mean_thrust() {
                 "wavePower",
                 "meanShipPower",
                 "meanWavePower",
+                "dissipatedPower",
+                "meanDissipatedPower",
             ] {
                 assert_eq!(fmu.get_real(&format!("foil[{slot}].{f}")), 0.0);
             }
@@ -543,4 +545,37 @@ fn fmu_states_carry_the_pitch_commands_and_continue_bit_for_bit() {
     assert_eq!(a.set_real("foil[1].pitchCommand", -0.3), fmi2OK);
     assert_eq!(restore(&a, &bytes), fmi2OK, "{:?}", a.log.all());
     assert_eq!(run(&a, 20.0, 0.05, 200), first);
+}
+
+/// The foil's power balance through the FMU (issue 4): over 600 s of the default scenario the
+/// running means satisfy actuation + ship + wave power = thrust power U T + dissipated power
+/// (drag and wake), each side from its own forces and velocities (model test:
+/// ship_foil_modes::foil_power_balance_over_a_long_irregular_run).
+#[test]
+fn the_default_wing_balances_its_power_over_a_long_run() {
+    let fmu = Fmu::new("p");
+    fmu.init();
+    let (t_end, h) = (600.0, 0.05);
+    let mut t = 0.0;
+    while t < t_end - 1e-9 {
+        assert_eq!(fmu.step(t, h), fmi2OK, "{:?}", fmu.log.all());
+        t += h;
+    }
+    let get = |f: &str| fmu.get_real(&format!("foil[1].{f}"));
+    let speed = fmu.get_real("ship.speed");
+    let input = get("meanActuationPower") + get("meanShipPower") + get("meanWavePower");
+    let output = speed * get("meanThrust") + get("meanDissipatedPower");
+    let e = (input - output).abs() / input.abs().max(output.abs());
+    println!(
+        "0..{t_end} s: actuation {:.2} + ship {:.2} + wave {:.2} = {:.2} kW in; thrust power \
+         {:.2} + dissipated {:.2} = {:.2} kW out; balance error {e:.4}",
+        get("meanActuationPower") / 1e3,
+        get("meanShipPower") / 1e3,
+        get("meanWavePower") / 1e3,
+        input / 1e3,
+        speed * get("meanThrust") / 1e3,
+        get("meanDissipatedPower") / 1e3,
+        output / 1e3,
+    );
+    assert!(e < 0.02, "{e}");
 }

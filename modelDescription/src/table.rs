@@ -143,6 +143,8 @@ pub enum FoilOut {
     WavePower = 14,
     MeanShipPower = 15,
     MeanWavePower = 16,
+    DissipatedPower = 17,
+    MeanDissipatedPower = 18,
 }
 
 /// Value-reference offset `k` of a foil slot's pitch command input.
@@ -538,6 +540,8 @@ fn foil_slot_variables(slot: usize) -> Vec<Variable> {
         o("meanActuationPower", FoilOut::MeanActuationPower, "W", Some("kW"), "running mean of the actuation power since the start (pitchMode 2: minus the damper's harvested power)"),
         o("meanShipPower", FoilOut::MeanShipPower, "W", Some("kW"), "running mean of shipPower since the start"),
         o("meanWavePower", FoilOut::MeanWavePower, "W", Some("kW"), "running mean of wavePower since the start"),
+        o("dissipatedPower", FoilOut::DissipatedPower, "W", Some("kW"), "power the water dissipates in the foil's drag and wake (actuationPower + shipPower + wavePower = thrust U + dissipatedPower in the mean)"),
+        o("meanDissipatedPower", FoilOut::MeanDissipatedPower, "W", Some("kW"), "running mean of dissipatedPower since the start"),
     ]);
     v
 }
@@ -684,13 +688,14 @@ mod tests {
         assert_eq!(vr_of("foil[1].thrust"), 1150);
         assert_eq!(vr_of("foil[1].pitchRate"), 1162);
         assert_eq!(vr_of("foil[4].meanWavePower"), 1466);
-        // Every slot has the same 24 parameters, one input and 17 outputs, within its block.
+        assert_eq!(vr_of("foil[2].meanDissipatedPower"), 1268);
+        // Every slot has the same 24 parameters, one input and 19 outputs, within its block.
         for slot in 0..FOIL_SLOTS {
             let block = variables()
                 .iter()
                 .filter(|v| matches!(v.key, Key::FoilParameter(s, _) | Key::FoilPitchCommand(s) | Key::FoilOutput(s, _) if s == slot))
                 .collect::<Vec<_>>();
-            assert_eq!(block.len(), 24 + 1 + 17);
+            assert_eq!(block.len(), 24 + 1 + 19);
             let base = foil_value_reference(slot, 0);
             assert!(block
                 .iter()

@@ -410,6 +410,7 @@ fn has_direct_feedthrough(v: &Variable) -> bool {
                 | FoilOut::MeanActuationPower
                 | FoilOut::MeanShipPower
                 | FoilOut::MeanWavePower
+                | FoilOut::MeanDissipatedPower
         ),
         _ => false,
     }
