@@ -481,9 +481,9 @@ fn model_structure_lists_exactly_the_outputs_and_initial_unknowns() {
         indices(&root, "Derivatives").is_empty(),
         "CS only: no derivatives"
     );
-    // 16 ship outputs, foils.totalThrust and 17 outputs per foil slot; 7 calculated parameters.
-    assert_eq!(expected_outputs.len(), 16 + 1 + 4 * 17);
-    assert_eq!(expected_initial.len(), 16 + 1 + 4 * 17 + 7);
+    // 16 ship outputs, foils.totalThrust and 19 outputs per foil slot; 7 calculated parameters.
+    assert_eq!(expected_outputs.len(), 16 + 1 + 4 * 19);
+    assert_eq!(expected_initial.len(), 16 + 1 + 4 * 19 + 7);
     // Output dependencies may only name inputs (no states in CS), in increasing order.
     for (index, deps) in outputs {
         let deps = deps.expect("explicit dependencies on every output");
@@ -519,6 +519,7 @@ fn model_structure_lists_exactly_the_outputs_and_initial_unknowns() {
                     ".pitchRate",
                     ".shipPower",
                     ".wavePower",
+                    ".dissipatedPower",
                 ]
                 .iter()
                 .any(|f| name.ends_with(f)));
