@@ -18,10 +18,6 @@ fn ship() -> &'static ShipDefinition {
     SHIP.get_or_init(|| default_ship(SEED_SPEED_M_S))
 }
 
-fn omega_for(lambda_over_l: f64, length: f64) -> f64 {
-    (2.0 * PI / (lambda_over_l * length) * 9.81).sqrt()
-}
-
 fn encounter(def: &ShipDefinition, omega: f64) -> f64 {
     omega + omega * omega / 9.81 * def.speed_m_s
 }

@@ -9,22 +9,11 @@ use common::*;
 use foilhull_model::foil::{Foil, FoilOptions, Planform};
 use foilhull_model::foil_linear::{rao_with_wings, LinearFoilOptions, LinearWing, UnsteadyModel};
 use foilhull_model::frequency_domain::rao;
-use foilhull_model::radiation::RadiationModel;
 use foilhull_model::ship::{FoilPitch, Ship, ShipDefinition, ShipFoil, TimeDomainOptions};
 use foilhull_model::water::Water;
 use foilhull_model::waves::{SeaState, WaveField};
 use num_complex::Complex64;
 use std::f64::consts::PI;
-use std::sync::OnceLock;
-
-fn ship() -> &'static (ShipDefinition, RadiationModel) {
-    static SHIP: OnceLock<(ShipDefinition, RadiationModel)> = OnceLock::new();
-    SHIP.get_or_init(|| {
-        let def = default_ship(SEED_SPEED_M_S);
-        let model = fitted(&def);
-        (def, model)
-    })
-}
 
 /// Linear-theory section options: 3D factor, no stall, no drag, no free-surface factor.
 fn linear_foil_options() -> FoilOptions {
@@ -58,7 +47,7 @@ fn regular_waves(def: &ShipDefinition, amplitude: f64, omega: f64) -> WaveField 
 
 /// Steady heave and pitch amplitudes per unit wave amplitude (complex, e^{+i w_e t}).
 fn steady_heave_pitch(foils: Vec<ShipFoil>, omega: f64, amplitude: f64) -> [Complex64; 2] {
-    let (def, model) = ship();
+    let (def, model) = seed_ship();
     let waves = regular_waves(def, amplitude, omega);
     let we = waves.components()[0].omega_encounter_rad_s;
     let opts = TimeDomainOptions {
@@ -86,17 +75,13 @@ fn steady_heave_pitch(foils: Vec<ShipFoil>, omega: f64, amplitude: f64) -> [Comp
     ]
 }
 
-fn omega_for(lambda_over_l: f64, length: f64) -> f64 {
-    (2.0 * PI / (lambda_over_l * length) * 9.81).sqrt()
-}
-
 fn relative_error(a: Complex64, b: Complex64) -> f64 {
     (a - b).norm() / b.norm()
 }
 
 #[test]
 fn linear_limit_matches_the_frequency_domain_ship_with_the_seed_wing() {
-    let (def, _) = ship();
+    let (def, _) = seed_ship();
     let length = def.hull.length_m;
     // Full sweep in release; two frequencies in debug (whole file < ~20 s).
     let (ratios, ws): (&[f64], &[f64]) = if cfg!(debug_assertions) {
@@ -194,7 +179,7 @@ fn linear_limit_matches_the_frequency_domain_ship_with_the_seed_wing() {
 
 #[test]
 fn a_vanishing_foil_reproduces_the_bare_ship() {
-    let (def, model) = ship();
+    let (def, model) = seed_ship();
     let omega = omega_for(1.2, def.hull.length_m);
     // Small and chi tiny (the Wagner lag rate 2U/c b_2 must stay within RK4's stability at
     // the solver step, hence a 5 cm chord rather than a vanishing one).
@@ -242,7 +227,7 @@ fn a_vanishing_foil_reproduces_the_bare_ship() {
 /// symmetric and do no mean work; the kinetic and potential energies are periodic).
 #[test]
 fn power_balance_over_a_long_regular_wave_run() {
-    let (def, model) = ship();
+    let (def, model) = seed_ship();
     let omega = omega_for(1.2, def.hull.length_m);
     let waves = regular_waves(def, 0.5, omega);
     let we = waves.components()[0].omega_encounter_rad_s;
@@ -312,7 +297,7 @@ fn power_balance_over_a_long_regular_wave_run() {
 
 #[test]
 fn bad_foils_are_rejected_with_their_names() {
-    let (def, model) = ship();
+    let (def, model) = seed_ship();
     let waves = || regular_waves(def, 0.1, 0.8);
     let opts = TimeDomainOptions::default();
     let good = || {

@@ -9,7 +9,6 @@ mod common;
 use common::*;
 use foilhull_model::foil::{Arrangement, Circulation, Foil, FoilOptions, Planform};
 use foilhull_model::foil_linear::{rao_with_wings, LinearFoilOptions, LinearWing, UnsteadyModel};
-use foilhull_model::radiation::RadiationModel;
 use foilhull_model::ship::{
     FoilPitch, PitchActuator, Ship, ShipDefinition, ShipFoil, SpringPitch, TimeDomainOptions,
 };
@@ -17,16 +16,6 @@ use foilhull_model::water::Water;
 use foilhull_model::waves::{SeaState, WaveField};
 use num_complex::Complex64;
 use std::f64::consts::PI;
-use std::sync::OnceLock;
-
-fn ship() -> &'static (ShipDefinition, RadiationModel) {
-    static SHIP: OnceLock<(ShipDefinition, RadiationModel)> = OnceLock::new();
-    SHIP.get_or_init(|| {
-        let def = default_ship(SEED_SPEED_M_S);
-        let model = fitted(&def);
-        (def, model)
-    })
-}
 
 /// Linear-theory foil: quasi-steady circulation, 3D factor, no stall, drag or free surface.
 fn quasi_steady_linear() -> FoilOptions {
@@ -83,7 +72,7 @@ fn steady_amplitudes(
     heading: f64,
     amplitude: f64,
 ) -> [Complex64; 4] {
-    let (def, model) = ship();
+    let (def, model) = seed_ship();
     let waves = regular_waves(def, amplitude, omega, heading);
     let we = waves.components()[0].omega_encounter_rad_s;
     let opts = TimeDomainOptions {
@@ -105,10 +94,6 @@ fn steady_amplitudes(
         }
     }
     [0, 1, 2, 3].map(|k| harmonic(&samples[k], we) / amplitude)
-}
-
-fn omega_for(lambda_over_l: f64, length: f64) -> f64 {
-    (2.0 * PI / (lambda_over_l * length) * 9.81).sqrt()
 }
 
 /// Error of `td` against `fd`, relative to |fd|, or to the dof's natural scale (A for
@@ -134,7 +119,7 @@ const DOF_NAMES: [&str; 4] = ["sway", "heave", "roll", "pitch"];
 /// wing terms and local chords in the added mass.
 #[test]
 fn quasi_steady_linear_limit_matches_the_frequency_domain_with_the_wings() {
-    let (def, _) = ship();
+    let (def, _) = seed_ship();
     let length = def.hull.length_m;
     let ratios: &[f64] = if cfg!(debug_assertions) {
         &[1.4]
@@ -270,7 +255,7 @@ fn spring_foil_pitch_frequency_in_still_water_matches_the_analytic_value() {
             let model = fitted(&def);
             (def, model)
         } else {
-            ship().clone()
+            seed_ship().clone()
         };
         let spring = SpringPitch {
             stiffness_nm_per_rad: stiffness,
@@ -313,7 +298,7 @@ fn spring_foil_pitch_frequency_in_still_water_matches_the_analytic_value() {
 /// first-order law takes over at |error| = r tau, then theta = cmd - r tau e^{-(t - t1)/tau}.
 #[test]
 fn command_pitch_follows_the_rate_limited_first_order_actuator() {
-    let (def, model) = ship();
+    let (def, model) = seed_ship();
     let actuator = PitchActuator {
         time_constant_s: 0.2,
         rate_limit_rad_s: 0.5,
@@ -387,7 +372,7 @@ fn long_run_means_with_step(
     window_s: f64,
     solver_step_s: f64,
 ) -> Vec<foilhull_model::ship::ShipFoilOutput> {
-    let (def, model) = ship();
+    let (def, model) = seed_ship();
     let opts = TimeDomainOptions {
         solver_step_s,
         ..TimeDomainOptions::default()
@@ -410,7 +395,7 @@ fn long_run_means_with_step(
 /// of the active rule (it needs the ship's jerk) and the emergence of strips near the surface.
 #[test]
 fn foil_power_balance_over_a_long_irregular_run() {
-    let (def, _) = ship();
+    let (def, _) = seed_ship();
     let u = def.speed_m_s;
     let (settle, window) = if cfg!(debug_assertions) {
         (20.0, 40.0)
@@ -509,7 +494,7 @@ fn foil_power_balance_over_a_long_irregular_run() {
 /// `FoilPitch::Fixed`). The trend of the mean thrust with the stiffness is printed.
 #[test]
 fn spring_foil_thrust_in_regular_waves_and_its_trend_with_stiffness() {
-    let (def, _) = ship();
+    let (def, _) = seed_ship();
     let omega = omega_for(1.2, def.hull.length_m);
     let waves = || regular_waves(def, 1.0, omega, PI);
     let wing = LinearWing::seed_horizontal();
@@ -566,7 +551,7 @@ fn spring_foil_thrust_in_regular_waves_and_its_trend_with_stiffness() {
 
 #[test]
 fn bad_spring_and_command_foils_are_rejected_with_their_names() {
-    let (def, model) = ship();
+    let (def, model) = seed_ship();
     let err = |pitch| {
         let foil = ShipFoil::new(
             Foil::naca0012(Planform::seed_horizontal(), FoilOptions::default()).unwrap(),

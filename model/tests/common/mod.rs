@@ -23,6 +23,22 @@ pub fn fitted(def: &ShipDefinition) -> RadiationModel {
     fit_database(&def.database, &SHIP_DOFS, &radiation_fit_options()).expect("fit")
 }
 
+/// The default ship at the seed's 10.6 kn with its fitted radiation, built once per test
+/// binary.
+pub fn seed_ship() -> &'static (ShipDefinition, RadiationModel) {
+    static SHIP: std::sync::OnceLock<(ShipDefinition, RadiationModel)> = std::sync::OnceLock::new();
+    SHIP.get_or_init(|| {
+        let def = default_ship(SEED_SPEED_M_S);
+        let model = fitted(&def);
+        (def, model)
+    })
+}
+
+/// Deep-water wave frequency of the wave `lambda_over_l` ship lengths long.
+pub fn omega_for(lambda_over_l: f64, length_m: f64) -> f64 {
+    (2.0 * std::f64::consts::PI / (lambda_over_l * length_m) * 9.81).sqrt()
+}
+
 /// Amplitude and phase (e^{+i w t}: x = Re(X e^{i w t})) of the steady harmonic at `omega`
 /// in samples (t, x), by least squares on cos, sin and a linear drift (sway has no
 /// restoring: the start-up leaves it drifting at constant speed).
