@@ -219,37 +219,6 @@ pub fn ship_foils(
     Ok((foils, slots))
 }
 
-/// The model numbers the ship's foils among the enabled ones (`foil[k]`, k = 1..); the FMU
-/// by slot. `message` with every `foil[k]` renamed to its slot's `foil[n]` (one pass, so a
-/// renamed name is never renamed again), so that errors name the FMU's variables.
-fn renumber_foils(message: &str, slots: &[Option<usize>; FOIL_SLOTS]) -> String {
-    let slot_of = |k: usize| {
-        slots
-            .iter()
-            .position(|index| *index == Some(k.wrapping_sub(1)))
-            .map(|slot| slot + 1)
-    };
-    let mut out = String::with_capacity(message.len());
-    let mut rest = message;
-    while let Some(at) = rest.find("foil[") {
-        let (before, from) = rest.split_at(at + "foil[".len());
-        out.push_str(before);
-        let digits = from.bytes().take_while(u8::is_ascii_digit).count();
-        let renamed = from[..digits]
-            .parse::<usize>()
-            .ok()
-            .filter(|_| from[digits..].starts_with(']'))
-            .and_then(slot_of);
-        match renamed {
-            Some(n) => out.push_str(&n.to_string()),
-            None => out.push_str(&from[..digits]),
-        }
-        rest = &from[digits..];
-    }
-    out.push_str(rest);
-    out
-}
-
 /// The hull of a preset name.
 pub fn hull_preset(name: &str) -> Result<Hull, String> {
     match name {
@@ -372,8 +341,16 @@ pub fn build(parameters: &ParameterStore, resources: Option<&Path>) -> Result<Bu
         ..TimeDomainOptions::default()
     };
     let (foils, foil_slots) = ship_foils(parameters, def.water.density_kg_m3)?;
-    let initial_ship = Ship::with_foils(&def, &radiation, waves, options, foils)
-        .map_err(|e| renumber_foils(&e.to_string(), &foil_slots))?;
+    // Checked by slot first, so that errors name the FMU's foil[n] (the ship numbers only
+    // the enabled foils).
+    for (slot, index) in foil_slots.iter().enumerate() {
+        if let Some(f) = index.and_then(|i| foils.get(i)) {
+            f.validate(&def, slot + 1, options.solver_step_s)
+                .map_err(|e| e.to_string())?;
+        }
+    }
+    let initial_ship =
+        Ship::with_foils(&def, &radiation, waves, options, foils).map_err(|e| e.to_string())?;
     Ok(Built {
         parameters: parameters.clone(),
         calculated: Calculated {
@@ -527,20 +504,6 @@ mod tests {
             database_path("/abs/ship", None).unwrap(),
             PathBuf::from("/abs/ship")
         );
-    }
-
-    #[test]
-    fn model_foil_numbers_become_the_fmus_slots() {
-        let slots = [None, Some(0), None, Some(1)];
-        assert_eq!(
-            renumber_foils(
-                "foil[1].span and foil[2].pivot; foil[12] foil[x] foil[",
-                &slots
-            ),
-            "foil[2].span and foil[4].pivot; foil[12] foil[x] foil["
-        );
-        let identity = [Some(0), Some(1), Some(2), Some(3)];
-        assert_eq!(renumber_foils("foil[3].w", &identity), "foil[3].w");
     }
 
     #[test]

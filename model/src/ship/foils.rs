@@ -114,6 +114,14 @@ impl ShipFoil {
         self.foil.geometry.planform.arrangement == Arrangement::Vertical
     }
 
+    /// Checks this foil for `def` and the solver step as `Ship::with_foils` does, naming it
+    /// `foil[number]` in the errors (so a caller with its own numbering, such as the FMU's
+    /// slots, gets its own names).
+    pub fn validate(&self, def: &ShipDefinition, number: usize, solver_step_s: f64) -> Result<()> {
+        validate_ship_foil(self, def, number)?;
+        check_spring_step(self, number, solver_step_s)
+    }
+
     /// Number of pitch states: theta_rel of the actuator, theta_rel and its rate of a spring.
     fn pitch_states(&self) -> usize {
         match self.pitch {
@@ -273,8 +281,7 @@ impl FoilCoupling {
         let mut probes = Vec::new();
         let mut offset = first_offset;
         for (i, f) in foils.into_iter().enumerate() {
-            validate_ship_foil(&f, def, i + 1)?;
-            check_spring_step(&f, i + 1, solver_step_s)?;
+            f.validate(def, i + 1, solver_step_s)?;
             let [xp, yp, zp] = f.pivot_m;
             let (x, z) = (xp - xg, zp - zg);
             let n_lag = f.foil.n_states();
