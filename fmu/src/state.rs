@@ -10,17 +10,17 @@
 //! start time f64, stop time and tolerance (u8 flag + f64), last successful time f64,
 //! terminated u8, then every table variable in order (vr u32, type u8, flag u8, value: f64 /
 //! i32 / u8 / u32 length + UTF-8), then the ship (flag u8; ship time f64, state length u32,
-//! state f64s, external force 4 f64, pitch commands: u32 count = FOIL_SLOTS, one f64 per foil
-//! slot). Loading checks magic, version, GUID, sizes, checksum, the variable order and every
-//! value against the table (and every pitch command's bounds); the ship is rebuilt from the
-//! parameters (bit-identical, the build is deterministic) and its state and pitch commands
-//! restored, so a trajectory continues bit for bit. Version 2 added the pitch commands (and
-//! the foil variables of issue 4); version 1 states are refused.
+//! state f64s, external force 4 f64). Loading checks magic, version, GUID, sizes, checksum,
+//! the variable order and every value against the table; the ship is rebuilt from the
+//! parameters (bit-identical, the build is deterministic), its state restored and its foils'
+//! pitch commands taken from the restored `foil[i].pitchCommand` inputs, so a trajectory
+//! continues bit for bit. Version 2 has the foil variables of issue 4; version 1 states are
+//! refused.
 
 use crate::dispatch::validate_value;
 use crate::instance::{Core, Experiment, Instance, Phase, Value};
 use crate::simulation::Simulation;
-use foilhull_model_description::{variables, VarType, FOIL_SLOTS};
+use foilhull_model_description::{variables, VarType};
 
 pub const STATE_MAGIC: &[u8; 8] = b"FOILHULL";
 pub const FORMAT_VERSION: u32 = 2;
@@ -190,12 +190,6 @@ pub fn serialize(core: &Core, guid: &str) -> Vec<u8> {
             for f in sim.ship.external_force() {
                 p.f64(f);
             }
-            // The ship takes its commands from these inputs at every set and every step.
-            let commands = core.values.pitch_commands();
-            p.u32(commands.len() as u32);
-            for c in commands {
-                p.f64(c);
-            }
         }
     }
     let payload = p.0;
@@ -215,7 +209,6 @@ struct ShipState {
     time_s: f64,
     state: Vec<f64>,
     external_force: [f64; 4],
-    pitch_commands: [f64; FOIL_SLOTS],
 }
 
 /// Reads serialised bytes into a new core, rebuilding the ship through `inst` (its build
@@ -310,21 +303,10 @@ pub fn deserialize(inst: &mut Instance, bytes: &[u8], guid: &str) -> Result<Core
         for f in external_force.iter_mut() {
             *f = r.f64()?;
         }
-        let slots = r.u32()? as usize;
-        if slots != FOIL_SLOTS {
-            return Err(format!(
-                "{slots} pitch commands, this FMU has {FOIL_SLOTS} foil slots"
-            ));
-        }
-        let mut pitch_commands = [0.0; FOIL_SLOTS];
-        for c in pitch_commands.iter_mut() {
-            *c = r.f64()?;
-        }
         Some(ShipState {
             time_s,
             state,
             external_force,
-            pitch_commands,
         })
     } else {
         None
@@ -350,14 +332,7 @@ pub fn deserialize(inst: &mut Instance, bytes: &[u8], guid: &str) -> Result<Core
             .set_roll_damping_ratio(core.values.roll_damping_ratio())
             .map_err(|e| format!("ship state: {e}"))?;
         // The ship's commands are the inputs' (every set and every step passes them on).
-        let inputs = core.values.pitch_commands();
-        if s.pitch_commands.map(f64::to_bits) != inputs.map(f64::to_bits) {
-            return Err(format!(
-                "ship state: pitch commands {:?} differ from the pitchCommand inputs {inputs:?}",
-                s.pitch_commands
-            ));
-        }
-        sim.set_pitch_commands(&s.pitch_commands)
+        sim.set_pitch_commands(&core.values.pitch_commands())
             .map_err(|e| format!("ship state: {e}"))?;
         core.simulation = Some(sim);
     }
