@@ -48,7 +48,12 @@ fn run() -> Result<(), String> {
     let fmu = Fmu::load(&fmu_path).map_err(|e| format!("loading the packaged FMU: {e}"))?;
     let trajectory = scenario::run(&fmu, DURATION_S, STEP_S, true, |_| Ok(()))
         .map_err(|e| format!("default scenario through the packaged FMU: {e}"))?;
-    print_summary(fmu.description(), &trajectory);
+    // The same sea without the foils, for the wing's effect on the motions.
+    let bare = scenario::run(&fmu, DURATION_S, STEP_S, false, |inst| {
+        (1..=4).try_for_each(|i| inst.set(&format!("foil[{i}].enabled"), &Value::Boolean(false)))
+    })
+    .map_err(|e| format!("default scenario without foils through the packaged FMU: {e}"))?;
+    print_summary(fmu.description(), &trajectory, &bare);
     let csv = out_dir.join("default_scenario.csv");
     std::fs::write(&csv, trajectory.to_csv()).map_err(|e| format!("{}: {e}", csv.display()))?;
     let svg = out_dir.join("default_scenario.svg");
@@ -168,7 +173,29 @@ fn print_foil_summary(t: &Trajectory, from: usize) {
     }
 }
 
-fn print_summary(md: &ModelDescription, t: &Trajectory) {
+/// Heave and pitch rms over the statistics window with the foils (`with`) and without
+/// (`bare`, the same sea).
+fn print_motion_change(with: &Trajectory, bare: &Trajectory) {
+    let deg = 180.0 / std::f64::consts::PI;
+    let rms = |t: &Trajectory, name: &str| {
+        let from = t.time.iter().position(|&x| x >= STATS_FROM_S).unwrap_or(0);
+        t.column(name)
+            .map(|c| SignalStats::of(&c[from.min(c.len())..]).rms)
+    };
+    println!("  motions with the default foils and without them (same sea), rms:");
+    for (name, scale, unit) in [("ship.heave", 1.0, "m"), ("ship.pitch", deg, "deg")] {
+        if let (Some(a), Some(b)) = (rms(with, name), rms(bare, name)) {
+            println!(
+                "    {name:<26} {:>10.4} with, {:>10.4} without {unit:<4} ({:+.1} %)",
+                a * scale,
+                b * scale,
+                100.0 * (a / b - 1.0)
+            );
+        }
+    }
+}
+
+fn print_summary(md: &ModelDescription, t: &Trajectory, bare: &Trajectory) {
     let deg = 180.0 / std::f64::consts::PI;
     let kn = 3600.0 / 1852.0;
     let sea = match start_integer(md, "wave.kind") {
@@ -253,6 +280,7 @@ fn print_summary(md: &ModelDescription, t: &Trajectory) {
         );
     }
     print_foil_summary(t, from);
+    print_motion_change(t, bare);
     let simulated = t.time.last().copied().unwrap_or(0.0);
     let wall = t.step_wall.as_secs_f64();
     println!(
