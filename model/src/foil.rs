@@ -849,15 +849,12 @@ impl Foil {
         let v_x = input.speed_m_s - si.wave_velocity_x_m_s;
         let v_n = si.wave_velocity_n_m_s - si.normal_velocity_m_s;
         let v_t = v_x * cos_t - v_n * sin_t;
-        // Quasi-steady: the gust enters the downwash directly, as on the Wagner path.
-        let kuessner = self.lag_states_per_strip() == 4;
-        let (w_n_wagner, w_gust, wave_accel) = match if kuessner {
-            GustPath::Kuessner
+        // Kuessner states only when unsteady; quasi-steady, the gust enters the downwash
+        // directly, as on the Wagner path.
+        let (w_n_wagner, w_gust, wave_accel) = if self.lag_states_per_strip() == 4 {
+            (-si.normal_velocity_m_s, si.wave_velocity_n_m_s * cos_t, 0.0)
         } else {
-            GustPath::Wagner
-        } {
-            GustPath::Wagner => (v_n, 0.0, si.wave_acceleration_n_m_s2),
-            GustPath::Kuessner => (-si.normal_velocity_m_s, si.wave_velocity_n_m_s * cos_t, 0.0),
+            (v_n, 0.0, si.wave_acceleration_n_m_s2)
         };
         StripFlow {
             v_t,
