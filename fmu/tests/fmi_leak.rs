@@ -1,22 +1,38 @@
 //! 1000 instantiate/free cycles leak nothing: a counting global allocator (this test binary
-//! only) sees the live heap bytes return to the same figure after every cycle.
+//! only) sees the live heap bytes return to the same figure after every cycle. It counts the
+//! test's own thread only: the test harness's main thread allocates at moments of its own
+//! (its first wait for the test's result), which once showed as a 900-byte "leak".
 mod common;
 use common::*;
 use foilhull_fmu::*;
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::ptr::null_mut;
 use std::sync::atomic::{AtomicIsize, Ordering};
 
 struct Counting;
 static LIVE_BYTES: AtomicIsize = AtomicIsize::new(0);
 
+thread_local! {
+    /// Whether this thread's allocations are counted (const-initialised: no allocation).
+    static COUNTED: Cell<bool> = const { Cell::new(false) };
+}
+
+fn counted_thread() -> bool {
+    COUNTED.try_with(Cell::get).unwrap_or(false)
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        LIVE_BYTES.fetch_add(layout.size() as isize, Ordering::SeqCst);
+        if counted_thread() {
+            LIVE_BYTES.fetch_add(layout.size() as isize, Ordering::SeqCst);
+        }
         System.alloc(layout)
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        LIVE_BYTES.fetch_sub(layout.size() as isize, Ordering::SeqCst);
+        if counted_thread() {
+            LIVE_BYTES.fetch_sub(layout.size() as isize, Ordering::SeqCst);
+        }
         System.dealloc(ptr, layout)
     }
 }
@@ -60,6 +76,7 @@ fn cycle(i: usize) {
 
 #[test]
 fn thousand_instantiate_free_cycles_leak_nothing() {
+    COUNTED.with(|c| c.set(true));
     cycle(0); // warm-up: lazily allocated runtime structures
     let before = LIVE_BYTES.load(Ordering::SeqCst);
     let mut worst = 0isize;
