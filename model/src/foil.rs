@@ -865,6 +865,15 @@ impl Foil {
         }
     }
 
+    /// Static attached fraction f_st(alpha) of the polar, 1 when stall is off.
+    fn static_attached_fraction(&self, alpha: f64) -> f64 {
+        if self.options.stall {
+            self.polar.attached_fraction(alpha)
+        } else {
+            1.0
+        }
+    }
+
     /// Rate 2V/c of the reduced time of a strip.
     fn reduced_rate(flow: &StripFlow, chord: f64) -> f64 {
         2.0 * flow.v_rel / chord
@@ -915,13 +924,7 @@ impl Foil {
             }
             let alpha = w_eff.atan2(flow.v_t);
             let v_eff2 = flow.v_t * flow.v_t + w_eff * w_eff;
-            let f_static = |a: f64| {
-                if self.options.stall {
-                    self.polar.attached_fraction(a)
-                } else {
-                    1.0
-                }
-            };
+            let f_static = |a: f64| self.static_attached_fraction(a);
             let f = match self.options.dynamic_stall {
                 DynamicStall::Off => f_static(alpha),
                 DynamicStall::Oye { tau } => {
@@ -1050,13 +1053,7 @@ impl Foil {
                     x[2 + i] = exact_lag_step(x[2 + i], KUESSNER_A[i], bds, f0.w_gust, f1.w_gust);
                 }
             }
-            let f_static = |a: f64| {
-                if self.options.stall {
-                    self.polar.attached_fraction(a)
-                } else {
-                    1.0
-                }
-            };
+            let f_static = |a: f64| self.static_attached_fraction(a);
             match self.options.dynamic_stall {
                 DynamicStall::Off => {}
                 DynamicStall::Oye { tau } => {
