@@ -477,22 +477,6 @@ fn wave_corrected_active_pitch_differs_from_the_plain_rule_and_fixed_pitch_holds
     }
 }
 
-fn serialize(fmu: &Fmu) -> Vec<u8> {
-    let mut st: fmi2FMUstate = null_mut();
-    let mut size = 0;
-    unsafe {
-        assert_eq!(fmi2GetFMUstate(fmu.c, &mut st), fmi2OK);
-        assert_eq!(fmi2SerializedFMUstateSize(fmu.c, st, &mut size), fmi2OK);
-        let mut bytes = vec![0u8; size];
-        assert_eq!(
-            fmi2SerializeFMUstate(fmu.c, st, bytes.as_mut_ptr() as *mut _, size),
-            fmi2OK
-        );
-        assert_eq!(fmi2FreeFMUstate(fmu.c, &mut st), fmi2OK);
-        bytes
-    }
-}
-
 fn restore(fmu: &Fmu, bytes: &[u8]) -> fmi2Status {
     let mut st: fmi2FMUstate = null_mut();
     unsafe {
@@ -531,7 +515,7 @@ fn fmu_states_carry_the_pitch_commands_and_continue_bit_for_bit() {
     assert_eq!(a.set_real("foil[1].pitchCommand", 0.2), fmi2OK);
     assert_eq!(a.set_real("foil[3].pitchCommand", -0.1), fmi2OK);
     run(&a, 10.0, 0.05, 200);
-    let bytes = serialize(&a);
+    let bytes = serialize_now(&a);
     let first = run(&a, 20.0, 0.05, 200);
     // The commands reached the foils.
     assert!((a.get_real("foil[1].pitchAngle") - 0.2).abs() < 1e-6);

@@ -556,19 +556,6 @@ fn take_state(fmu: &Fmu) -> fmi2FMUstate {
     st
 }
 
-fn serialize(fmu: &Fmu, st: fmi2FMUstate) -> Vec<u8> {
-    let mut n = 0;
-    unsafe {
-        assert_eq!(fmi2SerializedFMUstateSize(fmu.c, st, &mut n), fmi2OK);
-        let mut b = vec![0u8; n];
-        assert_eq!(
-            fmi2SerializeFMUstate(fmu.c, st, b.as_mut_ptr() as *mut _, n),
-            fmi2OK
-        );
-        b
-    }
-}
-
 #[test]
 #[cfg_attr(
     debug_assertions,

@@ -246,3 +246,28 @@ pub fn run(fmu: &Fmu, t0: f64, h: f64, n: usize) -> Vec<Vec<u64>> {
     }
     out
 }
+
+/// The serialised bytes of the FMU state `st` of `fmu`.
+pub fn serialize(fmu: &Fmu, st: fmi2FMUstate) -> Vec<u8> {
+    let mut n = 0;
+    unsafe {
+        assert_eq!(fmi2SerializedFMUstateSize(fmu.c, st, &mut n), fmi2OK);
+        let mut b = vec![0u8; n];
+        assert_eq!(
+            fmi2SerializeFMUstate(fmu.c, st, b.as_mut_ptr() as *mut _, n),
+            fmi2OK
+        );
+        b
+    }
+}
+
+/// The serialised bytes of `fmu`'s current state (taken, serialised, freed).
+pub fn serialize_now(fmu: &Fmu) -> Vec<u8> {
+    let mut st: fmi2FMUstate = std::ptr::null_mut();
+    unsafe {
+        assert_eq!(fmi2GetFMUstate(fmu.c, &mut st), fmi2OK);
+        let bytes = serialize(fmu, st);
+        assert_eq!(fmi2FreeFMUstate(fmu.c, &mut st), fmi2OK);
+        bytes
+    }
+}
