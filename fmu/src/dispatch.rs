@@ -11,18 +11,14 @@
 use crate::instance::{Instance, Phase, Value};
 use foilhull_model::ship::ShipFoilOutput;
 use foilhull_model_description::{
-    variable, variables, Causality, FoilOut, Key, VarType, Variability, Variable,
+    variable_index, variables, Causality, FoilOut, Key, VarType, Variability, Variable,
 };
 
 /// The table index and entry of a value reference of a type.
 pub fn lookup(vr: u32, var_type: VarType) -> Result<(usize, &'static Variable), String> {
-    let var = variable(vr, var_type)
+    let index = variable_index(vr, var_type)
         .ok_or_else(|| format!("unknown value reference {vr} of type {var_type:?}"))?;
-    let index = variables()
-        .iter()
-        .position(|v| std::ptr::eq(v, var))
-        .ok_or_else(|| format!("value reference {vr} is not in the table"))?;
-    Ok((index, var))
+    Ok((index, &variables()[index]))
 }
 
 /// Whether `var` may be set in `phase`.
@@ -108,14 +104,6 @@ pub fn set_value(
     Ok(())
 }
 
-/// Values computed once per get call (the accelerations cost one excitation sum).
-#[derive(Debug, Default)]
-pub struct ReadCache {
-    acceleration: Option<[f64; 4]>,
-    /// The enabled foils' outputs (one coupled evaluation per get call).
-    foils: Option<Vec<ShipFoilOutput>>,
-}
-
 /// An output of foil slot `slot` (0 when the slot is disabled).
 fn foil_output(
     foils: &[ShipFoilOutput],
@@ -153,12 +141,7 @@ fn foil_output(
 
 /// The value of a variable now. Outputs and calculated parameters need the ship: in
 /// initialisation mode it is built (or rebuilt) from the current parameters.
-pub fn get_value(
-    inst: &mut Instance,
-    vr: u32,
-    var_type: VarType,
-    cache: &mut ReadCache,
-) -> Result<Value, String> {
+pub fn get_value(inst: &mut Instance, vr: u32, var_type: VarType) -> Result<Value, String> {
     let (index, var) = lookup(vr, var_type)?;
     match var.causality {
         Causality::Parameter | Causality::Input => inst
@@ -171,40 +154,34 @@ pub fn get_value(
             if inst.phase() == Phase::InitializationMode {
                 inst.ensure_simulation()?;
             }
-            let sim = inst.core.simulation.as_ref().ok_or_else(|| {
+            let phase = inst.phase();
+            let sim = inst.core.simulation.as_mut().ok_or_else(|| {
                 format!(
-                    "{} is not available: the ship has not been built (state {:?})",
-                    var.name,
-                    inst.phase()
+                    "{} is not available: the ship has not been built (state {phase:?})",
+                    var.name
                 )
             })?;
-            let ship = &sim.ship;
-            let c = &sim.built.calculated;
+            let slots = sim.built.foil_slots;
+            let c = sim.built.calculated;
             let v = match var.key {
-                Key::Displacement(i) if i < 4 => ship.displacement()[i],
-                Key::Velocity(i) if i < 4 => ship.velocity()[i],
-                Key::Acceleration(i) if i < 4 => cache
-                    .acceleration
-                    .get_or_insert_with(|| ship.acceleration())[i],
+                Key::Displacement(i) if i < 4 => sim.ship().displacement()[i],
+                Key::Velocity(i) if i < 4 => sim.ship().velocity()[i],
+                Key::Acceleration(i) if i < 4 => sim.outputs()?.acceleration[i],
                 Key::FoilOutput(slot, which) => {
-                    let index =
-                        *sim.built.foil_slots.get(slot).ok_or_else(|| {
-                            format!("{}: foil slot {slot} does not exist", var.name)
-                        })?;
-                    foil_output(foil_outputs(&mut cache.foils, ship)?, index, which)?
+                    let index = *slots
+                        .get(slot)
+                        .ok_or_else(|| format!("{}: foil slot {slot} does not exist", var.name))?;
+                    foil_output(&sim.outputs()?.foils, index, which)?
                 }
-                Key::FoilsTotalThrust => foil_outputs(&mut cache.foils, ship)?
-                    .iter()
-                    .map(|f| f.thrust_n)
-                    .sum(),
-                Key::FoilLoad(i) if i < 6 => foilhull_model::ship::Ship::foil_loads_at_g(
-                    foil_outputs(&mut cache.foils, ship)?,
-                )[i],
-                Key::FoilAddedMass(i) if i < 4 => ship.foil_added_mass()[(i, i)],
-                Key::WaveElevation => ship.wave_elevation(0.0, 0.0),
+                Key::FoilsTotalThrust => sim.outputs()?.foils.iter().map(|f| f.thrust_n).sum(),
+                Key::FoilLoad(i) if i < 6 => {
+                    foilhull_model::ship::Ship::foil_loads_at_g(&sim.outputs()?.foils)[i]
+                }
+                Key::FoilAddedMass(i) if i < 4 => sim.ship().foil_added_mass()[(i, i)],
+                Key::WaveElevation => sim.wave_elevation(0, (0.0, 0.0)),
                 Key::ProbeElevation(i) => {
-                    let (x, y) = inst.core.values.probe_position(i);
-                    ship.wave_elevation(x, y)
+                    let at = inst.core.values.probe_position(i);
+                    sim.wave_elevation(i + 1, at)
                 }
                 Key::HullVolume => c.volume_m3,
                 Key::HullMass => c.mass_kg,
@@ -217,20 +194,10 @@ pub fn get_value(
                 Key::HullKB => c.kb_m,
                 Key::HullKGOut => c.kg_m,
                 Key::NaturalPeriod(i) if i < 4 => c.natural_period_s[i],
+                Key::SolverStepUsed => sim.ship().solver_step_s(),
                 other => return Err(format!("{}: no value for key {other:?}", var.name)),
             };
             Ok(Value::Real(v))
         }
     }
-}
-
-/// The foils' outputs of this get call, evaluated once.
-fn foil_outputs<'a>(
-    cache: &'a mut Option<Vec<ShipFoilOutput>>,
-    ship: &foilhull_model::ship::Ship,
-) -> Result<&'a [ShipFoilOutput], String> {
-    if cache.is_none() {
-        *cache = Some(ship.foil_outputs().map_err(|e| e.to_string())?);
-    }
-    Ok(cache.as_deref().unwrap_or(&[]))
 }

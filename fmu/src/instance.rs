@@ -17,7 +17,7 @@
 use crate::simulation::{self, Built, Simulation};
 use crate::{fmi2ComponentEnvironment, fmi2Status, Logger};
 use foilhull_model_description::{
-    variables, Causality, Key, Start, Variability, FOIL_SLOTS, LOG_CATEGORIES,
+    key_index, variables, Causality, Key, Start, Variability, FOIL_SLOTS, LOG_CATEGORIES,
 };
 use std::ffi::CString;
 use std::path::PathBuf;
@@ -82,8 +82,7 @@ impl ParameterStore {
     }
 
     pub fn get_by_key(&self, key: Key) -> Option<&Value> {
-        let index = variables().iter().position(|v| v.key == key)?;
-        self.get(index)
+        self.get(key_index(key)?)
     }
 
     /// The Real value of `key` (0 if it has none).
@@ -495,11 +494,11 @@ impl Instance {
         let zeta = self.core.values.roll_damping_ratio();
         let commands = self.core.values.pitch_commands();
         if let Some(sim) = self.core.simulation.as_mut() {
-            sim.ship
+            sim.ship_mut()
                 .set_external_force(force)
                 .map_err(|e| e.to_string())?;
             sim.sample_motion(&self.core.values)?;
-            sim.ship
+            sim.ship_mut()
                 .set_roll_damping_ratio(zeta)
                 .map_err(|e| e.to_string())?;
             sim.set_pitch_commands(&commands)?;

@@ -218,9 +218,8 @@ fn get_values<T>(
             Err(s) => return s,
         };
         let mut out = Vec::with_capacity(n);
-        let mut cache = dispatch::ReadCache::default();
         for r in refs {
-            match dispatch::get_value(inst, *r, var_type, &mut cache) {
+            match dispatch::get_value(inst, *r, var_type) {
                 Ok(v) => out.push(convert(inst, v)),
                 Err(e) => return inst.reject(function, &e),
             }
@@ -921,13 +920,11 @@ fn simulation_step(inst: &mut Instance, t: f64, h: f64) -> Status {
     if let Err(e) = sim.sample_motion(&inst.core.values) {
         return inst.reject(F, &e);
     }
-    let before_time = sim.ship.time_s();
-    let before = sim.ship.state().to_vec();
-    let advanced = sim.ship.advance(h);
+    let advanced = sim.advance(h);
     if advanced.is_ok() {
         if let Some(why) = sim.out_of_bounds() {
             // The numbers are no longer those of a ship: end the run with the cause.
-            let _ = sim.ship.set_state(before_time, &before);
+            let _ = sim.restore_start();
             inst.core.terminated = true;
             return inst.fail(
                 F,
@@ -939,7 +936,7 @@ fn simulation_step(inst: &mut Instance, t: f64, h: f64) -> Status {
         Ok(()) => {
             inst.core.time = t + h;
             inst.core.last_successful_time = inst.core.time;
-            match sim.ship.take_coupling_residual() {
+            match sim.ship_mut().take_coupling_residual() {
                 None => Status::Ok,
                 Some(r) => {
                     let what = match r.foil {
@@ -962,7 +959,7 @@ fn simulation_step(inst: &mut Instance, t: f64, h: f64) -> Status {
         }
         Err(e) => {
             // Back to the last good state; the step is discarded and the run cannot go on.
-            let restored = sim.ship.set_state(before_time, &before);
+            let restored = sim.restore_start();
             inst.core.phase = Phase::StepFailed;
             inst.core.terminated = true;
             let note = match restored {

@@ -26,14 +26,16 @@ use foilhull_model::offsets::{read_mesh_stations, read_offsets, StationGeometry}
 use foilhull_model::presets::{self, CatamaranPreset};
 use foilhull_model::radiation::{fit_database, RadiationModel};
 use foilhull_model::ship::MAX_FOIL_PITCH_RAD;
-use foilhull_model::ship::{radiation_fit_options, Ship, ShipDefinition, TimeDomainOptions};
+use foilhull_model::ship::{
+    radiation_fit_options, Ship, ShipDefinition, ShipOutputs, TimeDomainOptions,
+};
 use foilhull_model::ship::{
     FoilPitch, ForcedPitch, PitchActuator, PitchReference, ShipFoil, ShipMotion, SpringPitch,
 };
 use foilhull_model::strip::{hydro_database, SectionMethod, StripOptions};
 use foilhull_model::twin_section::TwinInteraction;
 use foilhull_model::water::Water;
-use foilhull_model::waves::{SeaState, Spectrum, WaveField};
+use foilhull_model::waves::{SeaState, Spectrum, WaveField, WaveProbe};
 use foilhull_model_description::{FoilParam, Key, FOIL_SLOTS};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -82,13 +84,81 @@ pub struct Built {
 #[derive(Debug, Clone)]
 pub struct Simulation {
     pub built: Arc<Built>,
-    pub ship: Ship,
+    ship: Ship,
+    /// The outputs of the ship as it is now: computed on the first read after it changed
+    /// (one coupled evaluation), copied by every read after that.
+    outputs: Option<ShipOutputs>,
+    /// The time and state the last `advance` started from (storage kept between steps).
+    start: (f64, Vec<f64>),
+    /// The wave probes of `wave.elevation` (midship) and `wave.probe[i]`, with the positions
+    /// they were made for (the probes' positions are tunable).
+    probes: Vec<((f64, f64), WaveProbe)>,
 }
 
 impl Simulation {
     pub fn start(built: Arc<Built>) -> Self {
         let ship = built.initial_ship.clone();
-        Self { built, ship }
+        Self {
+            built,
+            ship,
+            outputs: None,
+            start: (0.0, Vec::new()),
+            probes: Vec::new(),
+        }
+    }
+
+    /// The incident wave elevation (m) at ship-frame (x, y) now, for wave probe `slot` (0
+    /// midship, i + 1 for `wave.probe[i + 1]`): its spatial factors are kept until it moves.
+    pub fn wave_elevation(&mut self, slot: usize, (x, y): (f64, f64)) -> f64 {
+        if self.probes.len() <= slot {
+            let waves = self.ship.waves();
+            self.probes.resize_with(slot + 1, || {
+                ((f64::NAN, f64::NAN), waves.probe(0.0, 0.0, 0.0))
+            });
+        }
+        let (at, probe) = &mut self.probes[slot];
+        if at.0.to_bits() != x.to_bits() || at.1.to_bits() != y.to_bits() {
+            *probe = self.ship.waves().probe(x, y, 0.0);
+            *at = (x, y);
+        }
+        self.ship.probe_elevation(probe)
+    }
+
+    /// Advances the ship by `h` (s), keeping the state it started from for
+    /// `restore_start`; allocates nothing once a step has run.
+    pub fn advance(&mut self, h: f64) -> Result<(), String> {
+        self.start.0 = self.ship.time_s();
+        self.start.1.clear();
+        self.start.1.extend_from_slice(self.ship.state());
+        self.ship_mut().advance(h).map_err(|e| e.to_string())
+    }
+
+    /// Back to the state the last `advance` started from.
+    pub fn restore_start(&mut self) -> Result<(), String> {
+        let (time_s, state) = std::mem::take(&mut self.start);
+        let restored = self.ship_mut().set_state(time_s, &state);
+        self.start = (time_s, state);
+        restored.map_err(|e| e.to_string())
+    }
+
+    pub fn ship(&self) -> &Ship {
+        &self.ship
+    }
+
+    /// The ship, to change: its outputs are computed again on the next read.
+    pub fn ship_mut(&mut self) -> &mut Ship {
+        self.outputs = None;
+        &mut self.ship
+    }
+
+    /// The ship's accelerations and foil outputs now (`Ship::outputs`), computed once per
+    /// change of the ship.
+    pub fn outputs(&mut self) -> Result<&ShipOutputs, String> {
+        let outputs = match self.outputs.take() {
+            Some(o) => o,
+            None => self.ship.outputs().map_err(|e| e.to_string())?,
+        };
+        Ok(self.outputs.insert(outputs))
     }
 
     /// Why the ship's motions have left the bounds of a ship afloat (|roll| 90 deg, |pitch|
@@ -141,7 +211,7 @@ impl Simulation {
         if !self.built.motion_from_inputs {
             return Ok(());
         }
-        self.ship
+        self.ship_mut()
             .set_motion(sampled_motion(values))
             .map_err(|e| e.to_string())
     }
@@ -151,7 +221,8 @@ impl Simulation {
     /// `MAX_FOIL_PITCH_RAD` is an error naming the variable (the table's bounds already
     /// refuse such a value when it is set).
     pub fn set_pitch_commands(&mut self, commands: &[f64; FOIL_SLOTS]) -> Result<(), String> {
-        for (slot, (index, command)) in self.built.foil_slots.iter().zip(commands).enumerate() {
+        let slots = self.built.foil_slots;
+        for (slot, (index, command)) in slots.iter().zip(commands).enumerate() {
             let Some(index) = *index else { continue };
             let n = slot + 1;
             if command.is_nan() || command.abs() > MAX_FOIL_PITCH_RAD {
@@ -160,7 +231,7 @@ impl Simulation {
                      [-{MAX_FOIL_PITCH_RAD}, {MAX_FOIL_PITCH_RAD}]"
                 ));
             }
-            self.ship
+            self.ship_mut()
                 .set_pitch_command(index, *command)
                 .map_err(|e| format!("foil[{n}].pitchCommand = {command} rejected: {e}"))?;
         }

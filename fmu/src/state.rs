@@ -181,13 +181,13 @@ pub fn serialize(core: &Core, guid: &str) -> Vec<u8> {
         None => p.u8(0),
         Some(sim) => {
             p.u8(1);
-            p.f64(sim.ship.time_s());
-            let state = sim.ship.state();
+            p.f64(sim.ship().time_s());
+            let state = sim.ship().state();
             p.u32(state.len() as u32);
             for v in state {
                 p.f64(*v);
             }
-            for f in sim.ship.external_force() {
+            for f in sim.ship().external_force() {
                 p.f64(f);
             }
         }
@@ -322,13 +322,13 @@ pub fn deserialize(inst: &mut Instance, bytes: &[u8], guid: &str) -> Result<Core
     if let Some(s) = ship {
         let built = inst.build_for(&core.values)?;
         let mut sim = Simulation::start(built);
-        sim.ship
+        sim.ship_mut()
             .set_state(s.time_s, &s.state)
             .map_err(|e| format!("ship state: {e}"))?;
-        sim.ship
+        sim.ship_mut()
             .set_external_force(s.external_force)
             .map_err(|e| format!("ship state: {e}"))?;
-        sim.ship
+        sim.ship_mut()
             .set_roll_damping_ratio(core.values.roll_damping_ratio())
             .map_err(|e| format!("ship state: {e}"))?;
         // The ship's commands are the inputs' (every set and every step passes them on).

@@ -324,6 +324,8 @@ fn a_commanded_pitch_step_follows_the_rate_limited_first_order_actuator() {
     let (tau, rate, command, t0) = (0.2, 0.5, 0.3, 2.0);
     let fmu = Fmu::new("cmd");
     assert_eq!(fmu.set_integer("wave.kind", 0), fmi2OK);
+    // The explicit 0.01 s step of the error estimate below (the automatic one takes 0.05 s).
+    assert_eq!(fmu.set_real("solver.step", 0.01), fmi2OK);
     assert_eq!(fmu.set_integer("foil[1].pitchMode", 3), fmi2OK);
     assert_eq!(fmu.set_real("foil[1].actuatorTimeConstant", tau), fmi2OK);
     assert_eq!(fmu.set_real("foil[1].pitchRateLimit", rate), fmi2OK);

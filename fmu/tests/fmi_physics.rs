@@ -691,6 +691,9 @@ fn step_sizes_from_1e_6_to_10_s_agree_with_a_fine_step_reference() {
     // coupling converges to 1e-12 of the acceleration, which 10^4 tiny steps accumulate).
     let fmu = Fmu::new("h");
     fmu.no_foils();
+    // An explicit solver step: the communication step then only moves the sub-steps (the
+    // automatic one, 0.05 s here, is 1.1e-6 of the output scale from the reference).
+    assert_eq!(fmu.set_real("solver.step", 0.01), fmi2OK);
     fmu.init();
     run(&fmu, 0.0, 0.05, 600);
     let t0 = 30.0;

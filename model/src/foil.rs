@@ -341,8 +341,14 @@ impl StaticPolar {
     /// Lift coefficient for an attached fraction f (static: f = f_st(alpha)).
     pub fn lift_with_fraction(&self, alpha: f64, f: f64) -> f64 {
         let a = wrap_angle(alpha);
-        // The attached line only matters near |alpha| < 90 deg (f ~ 0 beyond).
-        f * self.lift_slope_per_rad * a + (1.0 - f) * (2.0 * a).sin()
+        self.lift_at(a, a.sin_cos(), f)
+    }
+
+    /// `lift_with_fraction` at alpha in (-pi, pi] with its (sin, cos) known: the attached
+    /// line (it only matters near |alpha| < 90 deg, f ~ 0 beyond) and the separated
+    /// flat-plate lift sin 2 alpha.
+    fn lift_at(&self, alpha: f64, (sin_a, cos_a): (f64, f64), f: f64) -> f64 {
+        f * self.lift_slope_per_rad * alpha + (1.0 - f) * 2.0 * sin_a * cos_a
     }
 
     pub fn lift(&self, alpha: f64) -> f64 {
@@ -359,7 +365,11 @@ impl StaticPolar {
     /// Pressure drag of the separated part of the flow, (1 - f) 2 sin^2 alpha: with the
     /// separated lift (1 - f) sin 2 alpha it makes the separated force normal to the chord.
     pub fn separated_drag(&self, alpha: f64, f: f64) -> f64 {
-        (1.0 - f) * 2.0 * alpha.sin().powi(2)
+        Self::separated_drag_at(alpha.sin(), f)
+    }
+
+    fn separated_drag_at(sin_a: f64, f: f64) -> f64 {
+        (1.0 - f) * 2.0 * sin_a * sin_a
     }
 
     pub fn drag_with_fraction(&self, alpha: f64, f: f64, re: f64) -> f64 {
@@ -403,8 +413,11 @@ pub fn friction_coefficient(re: f64) -> f64 {
 /// against the formula).
 pub const LAMINAR_RUN: f64 = 1_801.713_619_842_364_3;
 
-/// Angle wrapped to (-pi, pi].
+/// Angle wrapped to (-pi, pi]; an angle of atan2 is returned as it is, without a division.
 fn wrap_angle(a: f64) -> f64 {
+    if a > -PI && a <= PI {
+        return a;
+    }
     let mut w = a % (2.0 * PI);
     if w > PI {
         w -= 2.0 * PI;
@@ -553,7 +566,7 @@ pub struct StripInput {
 }
 
 /// Inputs of one evaluation: forward speed, the absolute chord angle and the strips.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct FoilInput {
     pub speed_m_s: f64,
     /// Absolute chord angle theta from +x towards +n, its rate and acceleration.
@@ -610,6 +623,19 @@ impl FoilInput {
         motion: &PivotMotion,
         waves: &[StripWave],
     ) -> Result<Self> {
+        let mut input = FoilInput::default();
+        input.set_rigid(geometry, motion, waves)?;
+        Ok(input)
+    }
+
+    /// `rigid` into this input, reusing its strips' storage (no allocation once it holds as
+    /// many strips).
+    pub fn set_rigid(
+        &mut self,
+        geometry: &FoilGeometry,
+        motion: &PivotMotion,
+        waves: &[StripWave],
+    ) -> Result<()> {
         if waves.len() != geometry.strips.len() {
             return Err(ModelError::InvalidInput {
                 name: "foil.waves".into(),
@@ -624,11 +650,9 @@ impl FoilInput {
             Arrangement::Horizontal => s.span_coordinate_m,
             Arrangement::Vertical => -s.span_coordinate_m,
         };
-        let strips = geometry
-            .strips
-            .iter()
-            .zip(waves)
-            .map(|(s, w)| StripInput {
+        self.strips.clear();
+        self.strips
+            .extend(geometry.strips.iter().zip(waves).map(|(s, w)| StripInput {
                 normal_displacement_m: motion.normal_displacement_m + lever(s) * motion.roll_rad,
                 normal_velocity_m_s: motion.normal_velocity_m_s + lever(s) * motion.roll_rate_rad_s,
                 normal_acceleration_m_s2: motion.normal_acceleration_m_s2
@@ -637,15 +661,12 @@ impl FoilInput {
                 wave_velocity_n_m_s: w.velocity_n_m_s,
                 wave_acceleration_n_m_s2: w.acceleration_n_m_s2,
                 submergence_m: w.submergence_m,
-            })
-            .collect();
-        Ok(FoilInput {
-            speed_m_s: motion.speed_m_s,
-            pitch_rad: motion.pitch_rad,
-            pitch_rate_rad_s: motion.pitch_rate_rad_s,
-            pitch_acceleration_rad_s2: motion.pitch_acceleration_rad_s2,
-            strips,
-        })
+            }));
+        self.speed_m_s = motion.speed_m_s;
+        self.pitch_rad = motion.pitch_rad;
+        self.pitch_rate_rad_s = motion.pitch_rate_rad_s;
+        self.pitch_acceleration_rad_s2 = motion.pitch_acceleration_rad_s2;
+        Ok(())
     }
 
     fn validate(&self, n_strips: usize) -> Result<()> {
@@ -948,6 +969,19 @@ impl Foil {
 
     /// Forces and moments for the lag `state` and the `input`, with the state derivatives.
     pub fn evaluate(&self, state: &[f64], input: &FoilInput) -> Result<FoilOutput> {
+        let mut out = FoilOutput::default();
+        self.evaluate_into(state, input, &mut out)?;
+        Ok(out)
+    }
+
+    /// `evaluate` into `out`, reusing its storage (no allocation once it has held an output
+    /// of this foil).
+    pub fn evaluate_into(
+        &self,
+        state: &[f64],
+        input: &FoilInput,
+        out: &mut FoilOutput,
+    ) -> Result<()> {
         let strips = &self.geometry.strips;
         input.validate(strips.len())?;
         if state.len() != self.n_states() {
@@ -962,9 +996,14 @@ impl Foil {
         let (st, ct) = input.pitch_rad.sin_cos();
         let thd = input.pitch_rate_rad_s;
         let thdd = input.pitch_acceleration_rad_s2;
-        let mut out = FoilOutput {
-            state_derivative: vec![0.0; state.len()],
-            strips: Vec::with_capacity(strips.len()),
+        let mut state_derivative = std::mem::take(&mut out.state_derivative);
+        let mut strip_forces = std::mem::take(&mut out.strips);
+        state_derivative.clear();
+        state_derivative.resize(state.len(), 0.0);
+        strip_forces.clear();
+        *out = FoilOutput {
+            state_derivative,
+            strips: strip_forces,
             ..FoilOutput::default()
         };
         let mut span_sum = 0.0;
@@ -1014,10 +1053,17 @@ impl Foil {
             } else {
                 1.0
             };
+            // cos and sin of alpha = atan2(w_eff, v_t) are v_t/|V_eff| and w_eff/|V_eff|.
+            let v_eff = v_eff2.sqrt();
+            let (ca, sa) = if v_eff > 0.0 {
+                (flow.v_t / v_eff, w_eff / v_eff)
+            } else {
+                (1.0, 0.0)
+            };
             let q = 0.5 * rho * v_eff2 * c * strip.width_m;
-            let cl = self.polar.lift_with_fraction(alpha, f) * k3d;
+            let cl = self.polar.lift_at(alpha, (sa, ca), f) * k3d;
             let lift = q * cl * fs * wet;
-            let mut cd = self.polar.separated_drag(alpha, f);
+            let mut cd = StaticPolar::separated_drag_at(sa, f);
             if self.options.viscous_drag {
                 let re = flow.v_rel * c / self.options.kinematic_viscosity_m2_s;
                 cd += self.polar.profile_drag(re);
@@ -1033,14 +1079,7 @@ impl Foil {
                 * (b * a * flow.normal_accel
                     - flow.v_t * b * (0.5 - a) * thd
                     - b * b * (0.125 + a * a) * thdd);
-            // Lift normal to the effective inflow at phi_e = theta - alpha (notes section 7);
-            // cos and sin of alpha = atan2(w_eff, v_t) are v_t/|V_eff| and w_eff/|V_eff|.
-            let v_eff = v_eff2.sqrt();
-            let (ca, sa) = if v_eff > 0.0 {
-                (flow.v_t / v_eff, w_eff / v_eff)
-            } else {
-                (1.0, 0.0)
-            };
+            // Lift normal to the effective inflow at phi_e = theta - alpha (notes section 7).
             let (sp, cp) = (st * ca - ct * sa, ct * ca + st * sa);
             // Leading-edge suction of the attached flow (Garrick 1936): 2 pi rho b (w_eff -
             // b thd/2)^2 per span, w_eff - b thd/2 the downwash at mid-chord; the lift's tilt
@@ -1095,7 +1134,7 @@ impl Foil {
             });
         }
         out.angle_of_attack_rad /= span_sum;
-        Ok(out)
+        Ok(())
     }
 
     /// Exact update of the lag states over `dt` for inputs varying linearly from `start` to

@@ -27,16 +27,16 @@ use crate::hydrodynamics::HydroDatabase;
 use crate::integrator::{substep_count, OdeSystem, Rk4};
 use crate::radiation::RadiationModel;
 use crate::water::Water;
-use crate::waves::WaveField;
+use crate::waves::{SeaState, WaveComponent, WaveField, WaveTime};
 use nalgebra::{DMatrix, DVector, Matrix4, Matrix6, Vector4};
 use num_complex::Complex64;
 
 mod foils;
 pub use foils::{
     CouplingResidual, FoilPitch, ForcedPitch, PitchActuator, PitchReference, ShipFoil,
-    ShipFoilOutput, SpringPitch, MAX_FOIL_PITCH_RAD,
+    ShipFoilOutput, ShipOutputs, SpringPitch, MAX_FOIL_PITCH_RAD,
 };
-use foils::{FoilCoupling, FoilKinematics};
+use foils::{CouplingScratch, FoilCoupling, FoilKinematics, StageKinematics};
 
 /// Everything the linear ship needs, in one place: both solvers read it.
 #[derive(Debug, Clone, PartialEq)]
@@ -147,6 +147,7 @@ pub enum RadiationMethod {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TimeDomainOptions {
     /// Largest internal RK4 step (s); every communication step is split into equal sub-steps.
+    /// 0 chooses it from the dynamics present (`automatic_step_s`).
     pub solver_step_s: f64,
     pub radiation: RadiationMethod,
     /// Largest number of fixed-point passes of the foil coupling per evaluation (>= 1); one
@@ -158,13 +159,27 @@ pub struct TimeDomainOptions {
     pub held_dofs: [bool; 4],
 }
 
+/// The shifts (1/s) and the Schur iteration's convergence tests (a subdiagonal entry against
+/// its neighbouring diagonal ones) of `eigenvalues`, in turn: the last four at 1e-12, still
+/// far below the 1e-7 to which the central differences give the Jacobian.
+const SCHUR_ATTEMPTS: [(f64, f64); 8] = [
+    (1.0, 1e-14),
+    (0.37, 1e-14),
+    (2.9, 1e-14),
+    (-0.61, 1e-14),
+    (1.0, 1e-12),
+    (0.37, 1e-12),
+    (2.9, 1e-12),
+    (-0.61, 1e-12),
+];
+
 /// Eigenvalues of a real square matrix. States that nothing depends on (zero columns, such
 /// as running integrals and free drift) are eigenvalues 0 and are deflated first; the rest
 /// is balanced (`balance`) and shifted by -1 (1/s) so that the Schur iteration's test,
 /// relative to the diagonal, also converges on eigenvalues near 0. The QR iteration can
 /// stall on the exactly repeated eigenvalues of identical foils (the four-foil ship of the
 /// benchmark: three copies of the wing); another shift of the spectrum, an exact
-/// transformation, then restarts it (0.37, 2.9, -0.61 1/s in turn).
+/// transformation, then restarts it (`SCHUR_ATTEMPTS`).
 fn eigenvalues(mut m: DMatrix<f64>) -> Result<Vec<Complex64>> {
     let mut zeros = 0;
     while let Some(j) = (0..m.ncols()).find(|&j| m.column(j).iter().all(|v| *v == 0.0)) {
@@ -176,12 +191,12 @@ fn eigenvalues(mut m: DMatrix<f64>) -> Result<Vec<Complex64>> {
         return Ok(values);
     }
     balance(&mut m);
-    for shift in [1.0, 0.37, 2.9, -0.61] {
+    for (shift, eps) in SCHUR_ATTEMPTS {
         let mut shifted = m.clone();
         for i in 0..shifted.nrows() {
             shifted[(i, i)] -= shift;
         }
-        if let Some(schur) = nalgebra::Schur::try_new(shifted, 1e-14, 100_000) {
+        if let Some(schur) = nalgebra::Schur::try_new(shifted, eps, 100_000) {
             values.extend(schur.complex_eigenvalues().iter().map(|v| v + shift));
             return Ok(values);
         }
@@ -267,7 +282,7 @@ pub(crate) fn free_block_inverse(m: &Matrix4<f64>, held: [bool; 4]) -> Option<Ma
 impl Default for TimeDomainOptions {
     fn default() -> Self {
         Self {
-            solver_step_s: 0.01,
+            solver_step_s: 0.0,
             radiation: RadiationMethod::StateSpace,
             max_coupling_iterations: 20,
             held_dofs: [false; 4],
@@ -370,8 +385,71 @@ impl ShipMotion {
 /// Excitation of one wave component: F(t) = Re(force e^{i w_e t}) (force includes a e^{i phi}).
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct ExcitationComponent {
-    force: [Complex64; 4],
-    omega_e: f64,
+    /// Force per unit complex wave amplitude: F = Re(transfer a e^{i(w_e t + phi)}), the
+    /// phasor of `WaveTime`.
+    transfer: [Complex64; 4],
+}
+
+/// The sea at the RK4 stage times t, t + h/2, t + h of a sub-step: the first from the
+/// sub-step before (or, at the start of a communication step, one sin/cos per component), the
+/// others by rotation (`WaveField::rotate_wave_time`). Shared by the hull's excitation and
+/// the foils.
+#[derive(Debug, Clone, Default, PartialEq)]
+struct StageWaves {
+    /// The sub-step h of `half_step_rotations`.
+    step_s: f64,
+    half_step_rotations: Vec<Complex64>,
+    stages: [WaveTime; 3],
+    /// Whether the last stage is the exact sea at the end of a communication step.
+    exact_end: bool,
+}
+
+impl StageWaves {
+    /// Fills the stages of the sub-step from `t` by `h`: from the previous sub-step's end;
+    /// the first of a communication step from the exact sea of the previous step's end
+    /// (`finish`), or from an exact evaluation if that is not the sea at `t`.
+    fn prepare(&mut self, waves: &WaveField, t: f64, h: f64, first: bool) {
+        if self.step_s != h {
+            waves.rotations(0.5 * h, &mut self.half_step_rotations);
+            self.step_s = h;
+        }
+        if first && !self.is_exact_at(waves, t) {
+            waves.update_wave_time(t, &mut self.stages[0]);
+        } else {
+            self.stages.swap(0, 2);
+            self.stages[0].relabel(t);
+        }
+        self.exact_end = false;
+        let [start, middle, end] = &mut self.stages;
+        waves.rotate_wave_time(start, &self.half_step_rotations, t + 0.5 * h, middle);
+        waves.rotate_wave_time(middle, &self.half_step_rotations, t + h, end);
+    }
+
+    /// The sea at the end `t_end` of a communication step, evaluated exactly: the sea of the
+    /// outputs and of the next step's start, the same however the ship got to `t_end`.
+    fn finish(&mut self, waves: &WaveField, t_end: f64) {
+        waves.update_wave_time(t_end, &mut self.stages[2]);
+        self.exact_end = true;
+    }
+
+    /// Whether the last stage holds the exact sea at `t` (`finish`).
+    fn is_exact_at(&self, waves: &WaveField, t: f64) -> bool {
+        let end = &self.stages[2];
+        self.exact_end
+            && end.time_s().to_bits() == t.to_bits()
+            && end.phasors().len() == waves.components().len()
+    }
+}
+
+/// The hull's wave excitation (N, N m) for the sea of `wt`.
+fn excitation_of(excitation: &[ExcitationComponent], wt: &WaveTime) -> [f64; 4] {
+    let mut f = [0.0; 4];
+    for (c, p) in excitation.iter().zip(wt.phasors()) {
+        for (fi, x) in f.iter_mut().zip(c.transfer.iter()) {
+            *fi += x.re * p.re - x.im * p.im;
+        }
+    }
+    f.map(|v| v * wt.ramp())
 }
 
 /// One output of a memory channel: mu[row] += weights . w + direct * x[input].
@@ -434,6 +512,12 @@ pub struct Ship {
     unconverged: Option<CouplingResidual>,
     /// How the dofs move, and the time a sampled motion was set at.
     motion: (ShipMotion, f64),
+    /// The sea at the stage times of the current sub-step (buffers kept between steps).
+    stage_waves: StageWaves,
+    /// The foils' wave kinematics at those times, and the coupling's storage (kept between
+    /// steps: a step allocates nothing once one has run).
+    stage_kinematics: StageKinematics,
+    scratch: CouplingScratch,
 }
 
 fn restrict4(m: &Matrix6<f64>) -> Matrix4<f64> {
@@ -463,7 +547,10 @@ impl Ship {
         options: TimeDomainOptions,
         foils: Vec<ShipFoil>,
     ) -> Result<Self> {
-        crate::error::positive("solver.step", options.solver_step_s)?;
+        crate::error::non_negative("solver.step", options.solver_step_s)?;
+        if options.solver_step_s == 0.0 {
+            return Self::with_automatic_step(def, radiation, waves, options, foils);
+        }
         if options.max_coupling_iterations == 0 {
             return Err(crate::error::invalid(
                 "solver.maxCouplingIterations",
@@ -564,10 +651,8 @@ impl Ship {
             .iter()
             .map(|wc| {
                 let x6 = def.database.excitation_at(wc.omega_rad_s, wc.heading_rad);
-                let a = Complex64::from_polar(wc.amplitude_m, wc.phase_rad);
                 ExcitationComponent {
-                    force: [0, 1, 2, 3].map(|i| x6[SHIP_DOFS[i]] * a),
-                    omega_e: wc.omega_encounter_rad_s,
+                    transfer: [0, 1, 2, 3].map(|i| x6[SHIP_DOFS[i]]),
                 }
             })
             .collect();
@@ -617,6 +702,9 @@ impl Ship {
             average_start_s: 0.0,
             unconverged: None,
             motion: (ShipMotion::Free, 0.0),
+            stage_waves: StageWaves::default(),
+            stage_kinematics: StageKinematics::default(),
+            scratch: CouplingScratch::default(),
         })
     }
 }
@@ -641,52 +729,12 @@ struct Dynamics<'a> {
     unconverged: std::cell::Cell<Option<CouplingResidual>>,
     /// The prescribed motion and the time of its sample (free: `ShipMotion::Free`).
     motion: (ShipMotion, f64),
-}
-
-/// Excitation sums at t, t + h/2 and t + h with one sin/cos per component: the later times
-/// follow by rotating the phasor e^{i w_e t} by e^{i w_e h/2}.
-fn excitation_at_stages(
-    excitation: &[ExcitationComponent],
-    waves: &WaveField,
-    t: f64,
-    h: f64,
-) -> [(f64, [f64; 4]); 3] {
-    let times = [t, t + 0.5 * h, t + h];
-    let mut f = [[0.0; 4]; 3];
-    for c in excitation {
-        let (s, co) = (c.omega_e * t).sin_cos();
-        let (sh, ch) = (0.5 * c.omega_e * h).sin_cos();
-        let mut p = Complex64::new(co, s);
-        let r = Complex64::new(ch, sh);
-        for fk in f.iter_mut() {
-            for (fi, x) in fk.iter_mut().zip(c.force.iter()) {
-                *fi += x.re * p.re - x.im * p.im;
-            }
-            p *= r;
-        }
-    }
-    [0, 1, 2].map(|k| (times[k], f[k].map(|v| v * waves.ramp(times[k]))))
-}
-
-/// Foil wave kinematics at the RK4 stage times t, t + h/2, t + h of a sub-step (the two
-/// middle stages share theirs); the previous sub-step's t + h is reused as this one's t
-/// (relabelled: the two times differ at most by rounding).
-fn foil_kinematics_at_stages(
-    coupling: &FoilCoupling,
-    waves: &WaveField,
-    t: f64,
-    h: f64,
-    cache: &mut Vec<(f64, FoilKinematics)>,
-) {
-    let start = match cache.pop() {
-        Some((_, k)) if !cache.is_empty() => k,
-        _ => coupling.wave_kinematics(waves, t),
-    };
-    cache.clear();
-    cache.push((t, start));
-    for ts in [t + 0.5 * h, t + h] {
-        cache.push((ts, coupling.wave_kinematics(waves, ts)));
-    }
+    /// The foil coupling's working storage and last solution.
+    scratch: &'a std::cell::RefCell<CouplingScratch>,
+    /// Whether the coupling's fixed point starts from its last solution (else from rest).
+    warm_starts: bool,
+    /// How close to its fixed point the foil coupling stops (relative acceleration).
+    coupling_tolerance: f64,
 }
 
 impl Dynamics<'_> {
@@ -701,15 +749,7 @@ impl Dynamics<'_> {
                 return *f;
             }
         }
-        let mut f = [0.0; 4];
-        for c in self.excitation {
-            let (s, co) = (c.omega_e * t).sin_cos();
-            for (fi, x) in f.iter_mut().zip(c.force.iter()) {
-                *fi += x.re * co - x.im * s;
-            }
-        }
-        let ramp = self.waves.ramp(t);
-        f.map(|v| v * ramp)
+        excitation_of(self.excitation, &self.waves.wave_time(t))
     }
 
     fn memory_force(&self, t: f64, y: &[f64]) -> [f64; 4] {
@@ -751,7 +791,7 @@ impl Dynamics<'_> {
             return a;
         }
         if let Some(c) = self.coupling {
-            return self.coupled(c, t, y).acceleration;
+            return self.coupled(c, t, y).unwrap_or([f64::NAN; 4]);
         }
         let acc = self.linear.inverse_mass * self.hull_force(t, y);
         [acc[0], acc[1], acc[2], acc[3]]
@@ -785,9 +825,9 @@ impl OdeSystem for Dynamics<'_> {
         };
         dydt[..4].copy_from_slice(&y[4..8]);
         if let Some(c) = self.coupling {
-            let solved = self.coupled(c, t, y);
-            dydt[4..8].copy_from_slice(&solved.acceleration);
-            c.write_state_derivatives(&solved, dydt);
+            let acceleration = self.coupled(c, t, y).unwrap_or([f64::NAN; 4]);
+            dydt[4..8].copy_from_slice(&acceleration);
+            c.write_state_derivatives(&self.scratch.borrow(), dydt);
         } else {
             dydt[4..8].copy_from_slice(&self.acceleration(t, y));
         }
@@ -805,7 +845,8 @@ impl OdeSystem for Dynamics<'_> {
 }
 
 impl Ship {
-    fn dynamics(&self) -> Dynamics<'_> {
+    /// The right-hand side now, with `scratch` for the foil coupling (from rest).
+    fn dynamics<'a>(&'a self, scratch: &'a std::cell::RefCell<CouplingScratch>) -> Dynamics<'a> {
         Dynamics {
             linear: &self.linear,
             channels: &self.channels,
@@ -822,6 +863,9 @@ impl Ship {
             foil_kinematics: &[],
             unconverged: std::cell::Cell::new(None),
             motion: self.motion,
+            scratch,
+            warm_starts: false,
+            coupling_tolerance: foils::ACCELERATION_TOLERANCE,
         }
     }
 
@@ -840,22 +884,38 @@ impl Ship {
     }
 
     pub fn acceleration(&self) -> [f64; 4] {
-        self.dynamics().acceleration(self.time_s, &self.state)
+        let scratch = Default::default();
+        self.dynamics(&scratch)
+            .acceleration(self.time_s, &self.state)
     }
 
     /// Wave excitation force (N, N m) on the four dofs now.
     pub fn excitation_force(&self) -> [f64; 4] {
-        self.dynamics().excitation_force(self.time_s)
+        self.dynamics(&Default::default())
+            .excitation_force(self.time_s)
     }
 
     /// Radiation memory force (N, N m) now.
     pub fn memory_force(&self) -> [f64; 4] {
-        self.dynamics().memory_force(self.time_s, &self.state)
+        self.dynamics(&Default::default())
+            .memory_force(self.time_s, &self.state)
     }
 
     /// Wave elevation (m) at the ship-frame point (x, y) now.
     pub fn wave_elevation(&self, x_m: f64, y_m: f64) -> f64 {
         self.waves.elevation(x_m, y_m, self.time_s)
+    }
+
+    /// The incident wave elevation (m) at `probe` (from `WaveField::probe`) now: with the
+    /// sea of the end of the last step, without a sin/cos.
+    pub fn probe_elevation(&self, probe: &crate::waves::WaveProbe) -> f64 {
+        if self.stage_waves.is_exact_at(&self.waves, self.time_s) {
+            self.waves
+                .probe_elevation(probe, &self.stage_waves.stages[2])
+        } else {
+            self.waves
+                .probe_elevation(probe, &self.waves.wave_time(self.time_s))
+        }
     }
 
     pub fn waves(&self) -> &WaveField {
@@ -931,11 +991,17 @@ impl Ship {
             conv.check_step(h)?;
         }
         let t_start = self.time_s;
-        let mut kinematics: Vec<(f64, FoilKinematics)> = Vec::with_capacity(3);
+        // The foil coupling's fixed point starts from the previous stage's solution, and each
+        // step's first one from rest: a step depends only on the state, so that a restored
+        // FMU state continues bit for bit. The storage is the ship's, kept between steps.
+        let scratch = std::cell::RefCell::new(std::mem::take(&mut self.scratch));
+        scratch.borrow_mut().forget_warm_start();
         for k in 0..n {
             let t = t_start + k as f64 * h;
+            self.stage_waves.prepare(&self.waves, t, h, k == 0);
+            let stages = &self.stage_waves.stages;
             if let Some(c) = &self.coupling {
-                foil_kinematics_at_stages(c, &self.waves, t, h, &mut kinematics);
+                self.stage_kinematics.fill(c, &self.waves, stages);
             }
             let dynamics = Dynamics {
                 linear: &self.linear,
@@ -944,17 +1010,23 @@ impl Ship {
                 waves: &self.waves,
                 external_force: self.external_force,
                 memory_extrapolation: self.convolution.as_ref().map(|c| c.extrapolation(t)),
-                excitation_at_stages: Some(excitation_at_stages(
-                    &self.excitation,
-                    &self.waves,
-                    t,
-                    h,
-                )),
+                excitation_at_stages: Some(
+                    stages
+                        .each_ref()
+                        .map(|wt| (wt.time_s(), excitation_of(&self.excitation, wt))),
+                ),
                 coupling: self.coupling.as_ref(),
                 pitch_commands: &self.pitch_commands,
-                foil_kinematics: &kinematics,
+                foil_kinematics: if self.coupling.is_some() {
+                    &self.stage_kinematics.stages
+                } else {
+                    &[]
+                },
                 unconverged: std::cell::Cell::new(None),
                 motion: self.motion,
+                scratch: &scratch,
+                warm_starts: true,
+                coupling_tolerance: foils::ACCELERATION_TOLERANCE,
             };
             self.rk4.step(&dynamics, t, &mut self.state, h);
             if let Some(r) = dynamics.unconverged.get() {
@@ -974,6 +1046,9 @@ impl Ship {
                 conv.push(self.time_s, &self.state);
             }
         }
+        self.scratch = scratch.into_inner();
+        // The sea now, for the outputs and the next step.
+        self.stage_waves.finish(&self.waves, self.time_s);
         if self.state.iter().any(|v| !v.is_finite()) {
             return Err(ModelError::Numerical {
                 what: "time integration".into(),
@@ -1119,6 +1194,75 @@ impl ConvolutionMemory {
 // State access for FMU state snapshots and serialisation (issue 3)
 // ---------------------------------------------------------------------------------------------
 
+/// The automatic RK4 step takes |lambda| h <= `OSCILLATORY_STEP` for the oscillatory linear
+/// modes (|Im| >= |Re|) and for the sea's encounter frequency (`wave_band_frequency`): RK4's
+/// phase error, (w h)^4 / 120 per radian, is then below 7e-5.
+const OSCILLATORY_STEP: f64 = 0.3;
+/// ... and |lambda| h <= `DAMPED_STEP` for the damped ones (the foils' lag, the fast radiation
+/// poles): the local error of such a transient, (|lambda| h)^5 / 120 per step, is below 1 % of
+/// a transient that decays by a factor e in that step, well inside RK4's stability limit 2.78.
+const DAMPED_STEP: f64 = 1.0;
+/// The automatic step's bound: the largest explicit `solver.step`, as the nonlinear events
+/// (stall, emergence) are not in the linear modes.
+const LARGEST_AUTOMATIC_STEP_S: f64 = 0.1;
+/// The smallest explicit `solver.step`; also the step of the automatic step's probe ship,
+/// which is never advanced.
+pub(crate) const SMALLEST_STEP_S: f64 = 1e-4;
+
+/// The sea's encounter frequency (rad/s) for RK4's error: the amplitude-weighted fourth-power
+/// mean of |w_e|, (sum a |w_e|^4 / sum a)^(1/4). RK4's phase error per radian being
+/// (w h)^4 / 120, this frequency times h bounds the amplitude-weighted mean error of the
+/// components as one frequency's (a regular wave: its own |w_e|); an irregular sea's faint
+/// high-frequency tail does not set the step alone.
+fn wave_band_frequency(sea: &[WaveComponent]) -> f64 {
+    let (moment, weight) = sea.iter().fold((0.0, 0.0), |(m, w), c| {
+        (
+            m + c.amplitude_m * c.omega_encounter_rad_s.powi(4),
+            w + c.amplitude_m,
+        )
+    });
+    if weight > 0.0 {
+        (moment / weight).powf(0.25)
+    } else {
+        0.0
+    }
+}
+
+/// The automatic step (s) for a state Jacobian, a sea and the spring foils' largest pitch
+/// frequency out of the water (rad/s), taken as an oscillatory mode (notes on the constants
+/// above). If the eigenvalues cannot be found, the Jacobian's largest absolute row sum, which
+/// bounds them all (Gershgorin), is taken as an oscillatory mode's.
+pub fn automatic_step_s(
+    jacobian: DMatrix<f64>,
+    sea: &[WaveComponent],
+    dry_pitch_rad_s: f64,
+) -> f64 {
+    let bound = jacobian
+        .row_iter()
+        .map(|r| r.iter().map(|v| v.abs()).sum::<f64>())
+        .fold(0.0, f64::max);
+    let modes = eigenvalues(jacobian).unwrap_or_else(|_| vec![Complex64::new(0.0, bound)]);
+    let mode_rate = modes
+        .iter()
+        .map(|l| {
+            if l.im.abs() >= l.re.abs() {
+                l.norm() / OSCILLATORY_STEP
+            } else {
+                l.norm() / DAMPED_STEP
+            }
+        })
+        .fold(0.0, f64::max);
+    let wave_rate = wave_band_frequency(sea) / OSCILLATORY_STEP;
+    let rate = mode_rate
+        .max(wave_rate)
+        .max(dry_pitch_rad_s / OSCILLATORY_STEP);
+    if rate > 0.0 {
+        (1.0 / rate).clamp(SMALLEST_STEP_S, LARGEST_AUTOMATIC_STEP_S)
+    } else {
+        LARGEST_AUTOMATIC_STEP_S
+    }
+}
+
 impl Ship {
     /// The integrator state [x (4), xd (4), memory states...]; with `time_s` and
     /// `external_force` it is everything that changes while a state-space ship runs.
@@ -1134,8 +1278,51 @@ impl Ship {
     /// wave: the model is not passive at this speed. The foils' running integrals are pure
     /// integrators (zero eigenvalues).
     pub fn linear_modes(&self) -> Result<Vec<Complex64>> {
+        eigenvalues(self.jacobian()?)
+    }
+
+    /// The internal RK4 step (s): `solver.step` as given, or the automatic one.
+    pub fn solver_step_s(&self) -> f64 {
+        self.options.solver_step_s
+    }
+
+    /// A ship whose RK4 step comes from its dynamics (`automatic_step_s`): the linear modes
+    /// of the same ship at rest in calm water, and the sea's highest encounter frequency.
+    fn with_automatic_step(
+        def: &ShipDefinition,
+        radiation: &RadiationModel,
+        waves: WaveField,
+        options: TimeDomainOptions,
+        foils: Vec<ShipFoil>,
+    ) -> Result<Self> {
+        let probe_options = TimeDomainOptions {
+            solver_step_s: SMALLEST_STEP_S,
+            radiation: RadiationMethod::StateSpace,
+            ..options
+        };
+        let calm = WaveField::new(&SeaState::Calm, &def.water, def.speed_m_s, 0.0)?;
+        let probe = Self::with_foils(def, radiation, calm, probe_options, foils.clone())?;
+        let dry_pitch = probe
+            .coupling
+            .as_ref()
+            .map_or(0.0, FoilCoupling::fastest_dry_pitch_frequency);
+        let step = automatic_step_s(probe.jacobian()?, waves.components(), dry_pitch);
+        let options = TimeDomainOptions {
+            solver_step_s: step,
+            ..options
+        };
+        Self::with_foils(def, radiation, waves, options, foils)
+    }
+
+    /// The Jacobian of the state derivative at the current state and time, by central
+    /// differences of `LINEARISATION_STEP` (exact for the linear hull).
+    fn jacobian(&self) -> Result<DMatrix<f64>> {
         let n = self.state.len();
-        let dynamics = self.dynamics();
+        let scratch = Default::default();
+        let dynamics = Dynamics {
+            coupling_tolerance: foils::LINEARISATION_TOLERANCE,
+            ..self.dynamics(&scratch)
+        };
         let t = self.time_s;
         let d = LINEARISATION_STEP;
         let mut jacobian = DMatrix::zeros(n, n);
@@ -1158,7 +1345,7 @@ impl Ship {
                 reason: "non-finite Jacobian".into(),
             });
         }
-        eigenvalues(jacobian)
+        Ok(jacobian)
     }
 
     /// Changes the viscous roll damping ratio from now on (B44_visc = zeta times the critical

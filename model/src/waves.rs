@@ -798,6 +798,10 @@ impl WaveTime {
     pub fn time_s(&self) -> f64 {
         self.time_s
     }
+    /// Calls the same sea time `t` (a time equal to this one but for rounding).
+    pub fn relabel(&mut self, t: f64) {
+        self.time_s = t;
+    }
     /// Ramp R(t).
     pub fn ramp(&self) -> f64 {
         self.ramp
@@ -1000,6 +1004,34 @@ impl WaveField {
         }));
     }
 
+    /// e^{i w_e,j dt} of every component, for `rotate_wave_time`.
+    pub fn rotations(&self, dt: f64, out: &mut Vec<Complex64>) {
+        out.clear();
+        out.extend(self.lines.iter().map(|l| {
+            let (s, c) = libm::sincos(2.0 * PI * l.cycles_per_s * dt);
+            Complex64::new(c, s)
+        }));
+    }
+
+    /// `from` carried to time `t` into `out`: the phasors rotated by `rotations`
+    /// (`rotations(t - from.time_s())`; one complex product per component instead of a
+    /// sin/cos), the ramp evaluated at `t`. Exact but for rounding, ~1e-16 a rotation.
+    pub fn rotate_wave_time(
+        &self,
+        from: &WaveTime,
+        rotations: &[Complex64],
+        t: f64,
+        out: &mut WaveTime,
+    ) {
+        let (ramp, rate) = ramp_and_rate(self.ramp_time_s, t);
+        out.time_s = t;
+        out.ramp = ramp;
+        out.ramp_rate = rate;
+        out.phasors.clear();
+        out.phasors
+            .extend(from.phasors.iter().zip(rotations).map(|(p, r)| p * r));
+    }
+
     /// Write the ramped elevation phasors R(t) a_j e^{i(w_e,j t + phi_j)} into `out` (as many as
     /// fit): eta(0, 0, t) = sum_j Re(out_j), and a force with per-unit-amplitude transfer
     /// functions X_j referred to the origin is Re(sum_j X_j out_j).
@@ -1009,6 +1041,18 @@ impl WaveField {
             let (s, c) = libm::sincos(l.time_phase(t));
             *o = Complex64::new(ramp * l.amplitude * c, ramp * l.amplitude * s);
         }
+    }
+
+    /// The elevation at `probe` for the sea of `wt` (one complex product per component):
+    /// `elevation` at the probe's (x, y).
+    pub fn probe_elevation(&self, probe: &WaveProbe, wt: &WaveTime) -> f64 {
+        let sum: f64 = wt
+            .phasors
+            .iter()
+            .zip(&probe.factors)
+            .map(|(p, (e, _, _))| p.re * e.re - p.im * e.im)
+            .sum();
+        wt.ramp * sum
     }
 
     /// Precompute the spatial factors of the ship-fixed point (x, y, z).
@@ -1062,6 +1106,46 @@ mod tests {
     fn simpson_is_exact_for_cubics() {
         let v = simpson(|x| x * x * x - 2.0 * x, 0.0, 2.0, 2);
         assert!((v - 0.0).abs() < 1e-14);
+    }
+
+    #[test]
+    fn rotated_phasors_are_the_phasors_of_the_later_time() {
+        // Sea condition 5 at 10.6 kn: the phasors at t, rotated twice by e^{i w_e h/2}, against
+        // a direct evaluation at t + h (also through the ramp, here at its middle).
+        let sea = SeaState::LongCrested {
+            spectrum: Spectrum::Bretschneider {
+                hs_m: 5.0,
+                tp_s: 11.0,
+            },
+            heading_rad: PI,
+            components: 200,
+            seed: 1,
+        };
+        let waves = WaveField::new(&sea, &Water::default(), 5.45, 20.0).unwrap();
+        let (t, h) = (9.95, 0.05);
+        let mut rotations = Vec::new();
+        waves.rotations(0.5 * h, &mut rotations);
+        let (mut middle, mut end) = (WaveTime::default(), WaveTime::default());
+        waves.rotate_wave_time(&waves.wave_time(t), &rotations, t + 0.5 * h, &mut middle);
+        waves.rotate_wave_time(&middle, &rotations, t + h, &mut end);
+        let direct = waves.wave_time(t + h);
+        assert_eq!((end.ramp(), end.time_s()), (direct.ramp(), direct.time_s()));
+        let worst = end
+            .phasors()
+            .iter()
+            .zip(direct.phasors())
+            .map(|(a, b)| (a - b).norm())
+            .fold(0.0, f64::max);
+        let largest = direct
+            .phasors()
+            .iter()
+            .map(|p| p.norm())
+            .fold(0.0, f64::max);
+        assert!(worst <= 1e-14 * largest, "{worst} of {largest}");
+        let probe = waves.probe(25.0, 3.0, 0.0);
+        let elevation = waves.probe_elevation(&probe, &direct);
+        let exact = waves.elevation(25.0, 3.0, t + h);
+        assert!((elevation - exact).abs() <= 1e-12, "{elevation} vs {exact}");
     }
 
     #[test]

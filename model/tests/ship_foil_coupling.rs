@@ -206,7 +206,12 @@ fn a_vanishing_foil_reproduces_the_bare_ship() {
             reference: PitchReference::Hull,
         },
     );
-    let opts = TimeDomainOptions::default();
+    // One explicit step for both: the automatic one follows the tiny foil's fast lag and
+    // would compare two integrations as well as two ships.
+    let opts = TimeDomainOptions {
+        solver_step_s: 0.01,
+        ..TimeDomainOptions::default()
+    };
     let mut bare = Ship::new(def, model, regular_waves(def, 1.0, omega), opts).unwrap();
     let mut with =
         Ship::with_foils(def, model, regular_waves(def, 1.0, omega), opts, vec![foil]).unwrap();

@@ -566,22 +566,22 @@ fn spring_foil_thrust_in_regular_waves_and_its_trend_with_stiffness() {
 #[test]
 fn bad_spring_and_command_foils_are_rejected_with_their_names() {
     let (def, model) = seed_ship();
-    let err = |pitch| {
+    let err_at = |pitch, solver_step_s| {
         let foil = ShipFoil::new(
             Foil::naca0012(Planform::seed_horizontal(), FoilOptions::default()).unwrap(),
             [15.0, 0.0, -3.6],
             pitch,
         );
-        Ship::with_foils(
-            def,
-            model,
-            calm(def),
-            TimeDomainOptions::default(),
-            vec![foil],
-        )
-        .expect_err("must fail")
-        .to_string()
+        let options = TimeDomainOptions {
+            solver_step_s,
+            ..TimeDomainOptions::default()
+        };
+        Ship::with_foils(def, model, calm(def), options, vec![foil])
+            .expect_err("must fail")
+            .to_string()
     };
+    // An explicit 0.01 s step, which a stiff spring cannot use.
+    let err = |pitch| err_at(pitch, 0.01);
     let spring = SpringPitch {
         stiffness_nm_per_rad: 5.0e4,
         damping_nm_s_per_rad: 0.0,
@@ -636,6 +636,17 @@ fn bad_spring_and_command_foils_are_rejected_with_their_names() {
         let e = err(FoilPitch::Spring(bad));
         assert!(e.contains(&format!("foil[1].{name}")), "{e}");
     }
+    // The automatic step follows a stiff spring down to the smallest step, 1e-4 s: a pitch
+    // frequency above 2e4 rad/s (here 1e5) is refused there too.
+    let too_stiff = SpringPitch {
+        stiffness_nm_per_rad: 1.0e12,
+        ..spring
+    };
+    let e = err_at(FoilPitch::Spring(too_stiff), 0.0);
+    assert!(
+        e.contains("foil[1].springStiffness") && e.contains("solver.step"),
+        "{e}"
+    );
     let actuator = PitchActuator {
         time_constant_s: 0.2,
         rate_limit_rad_s: 0.5,

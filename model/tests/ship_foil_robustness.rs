@@ -105,8 +105,11 @@ fn an_emerging_spring_foil_is_resolved_and_stays_bounded() {
 #[test]
 fn a_spring_foil_needs_pitch_inertia_and_a_step_for_its_emerged_frequency() {
     let (def, model) = seed_ship();
-    let opts = TimeDomainOptions::default();
-    let build = |pitch| {
+    let build_at = |pitch, solver_step_s| {
+        let opts = TimeDomainOptions {
+            solver_step_s,
+            ..TimeDomainOptions::default()
+        };
         Ship::with_foils(
             def,
             model,
@@ -115,6 +118,8 @@ fn a_spring_foil_needs_pitch_inertia_and_a_step_for_its_emerged_frequency() {
             vec![wing([15.0, 0.0, -3.6], pitch)],
         )
     };
+    // An explicit 0.01 s step.
+    let build = |pitch| build_at(pitch, 0.01);
     let e = build(spring(0.0)).unwrap_err().to_string();
     assert!(e.contains("foil[1].pitchInertia"), "{e}");
     // k / I_p = 5e4 / 0.05: omega = 1000 rad/s, omega h = 10 (submerged, with the added
@@ -122,6 +127,13 @@ fn a_spring_foil_needs_pitch_inertia_and_a_step_for_its_emerged_frequency() {
     let e = build(spring(0.05)).unwrap_err().to_string();
     assert!(e.contains("foil[1].springStiffness"), "{e}");
     assert!(build(spring(100.0)).is_ok());
+    // The automatic step resolves the emerged frequency instead: omega h <= 0.3.
+    let ship = build_at(spring(0.05), 0.0).unwrap();
+    assert!(
+        1000.0 * ship.solver_step_s() <= 0.3 + 1e-12,
+        "{}",
+        ship.solver_step_s()
+    );
 }
 
 /// A foil 85 m ahead of midship on the 50 m ship is warned about (naming the variables); the

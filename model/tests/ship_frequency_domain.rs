@@ -72,7 +72,8 @@ fn bad_input_is_a_typed_error_naming_the_parameter() {
 
     let model = fitted(&def);
     let calm = || WaveField::new(&SeaState::Calm, &water, 0.0, 0.0).unwrap();
-    for step in [0.0, -0.01, f64::NAN, f64::INFINITY] {
+    // 0 is the automatic step (below); negative and non-finite steps are refused.
+    for step in [-0.01, f64::NAN, f64::INFINITY] {
         let options = TimeDomainOptions {
             solver_step_s: step,
             ..Default::default()
@@ -81,6 +82,8 @@ fn bad_input_is_a_typed_error_naming_the_parameter() {
         assert!(err.to_string().contains("solver.step"), "{err}");
     }
     let mut ship = Ship::new(&def, &model, calm(), TimeDomainOptions::default()).unwrap();
+    let automatic = ship.solver_step_s();
+    assert!((1e-4..=0.1).contains(&automatic), "{automatic}");
     for h in [0.0, -1.0, f64::NAN] {
         assert!(ship.advance(h).is_err());
     }

@@ -9,7 +9,21 @@ use foilhull_model::radiation::RadiationModel;
 use foilhull_model::ship::{Ship, ShipDefinition, TimeDomainOptions};
 use foilhull_model::waves::{SeaState, Spectrum, WaveField};
 
+/// The explicit RK4 step of the sub-stepping tests (s).
+const SOLVER_STEP_S: f64 = 0.01;
+
 fn run(def: &ShipDefinition, model: &RadiationModel, step: f64, until: f64, seed: u64) -> Vec<f64> {
+    run_with(def, model, step, until, seed, SOLVER_STEP_S)
+}
+
+fn run_with(
+    def: &ShipDefinition,
+    model: &RadiationModel,
+    step: f64,
+    until: f64,
+    seed: u64,
+    solver_step_s: f64,
+) -> Vec<f64> {
     let sea = SeaState::LongCrested {
         spectrum: Spectrum::Bretschneider {
             hs_m: 5.0,
@@ -20,7 +34,11 @@ fn run(def: &ShipDefinition, model: &RadiationModel, step: f64, until: f64, seed
         seed,
     };
     let waves = WaveField::new(&sea, &def.water, def.speed_m_s, 10.0).unwrap();
-    let mut ship = Ship::new(def, model, waves, TimeDomainOptions::default()).unwrap();
+    let options = TimeDomainOptions {
+        solver_step_s,
+        ..TimeDomainOptions::default()
+    };
+    let mut ship = Ship::new(def, model, waves, options).unwrap();
     while ship.time_s() < until - 1e-9 {
         ship.advance(step.min(until - ship.time_s())).unwrap();
     }
@@ -46,6 +64,25 @@ fn communication_step_does_not_change_the_trajectory() {
         );
         assert!(worst < 1e-5, "step {step}: {worst}");
     }
+}
+
+/// The automatic step (`solver.step` 0: one 0.05 s RK4 step per communication step in this
+/// sea) keeps the trajectory within 1e-4 of a 0.002 s reference over 60 s of sea condition 5
+/// (README "Time integration").
+#[test]
+fn the_automatic_step_follows_the_fine_reference() {
+    let def = default_ship(SEED_SPEED_M_S);
+    let model = fitted(&def);
+    let until = 60.0;
+    let reference = run_with(&def, &model, 0.002, until, 3, 0.002);
+    let x = run_with(&def, &model, 0.05, until, 3, 0.0);
+    let worst = x
+        .iter()
+        .zip(&reference)
+        .map(|(a, b)| (a - b).abs() / b.abs().max(1e-3))
+        .fold(0.0f64, f64::max);
+    println!("automatic step: worst relative deviation from the 0.002 s reference {worst:.2e}");
+    assert!(worst < 1e-4, "{worst}");
 }
 
 #[test]

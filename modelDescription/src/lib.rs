@@ -21,10 +21,10 @@ pub use guid::{fnv1a_128, fnv1a_128_of, guid, guid_of, uuid_text, SOURCE_FINGERP
 pub use html::documentation_html;
 pub use osp::{osp_model_description_xml, OSP_NAMESPACE};
 pub use table::{
-    foil_value_reference, unit_definition, units, variable, variables, BaseUnitExponents,
-    Causality, DisplayUnit, FoilOut, FoilParam, Initial, Key, Start, UnitDefinition, VarType,
-    Variability, Variable, DEFAULT_SPRING_STIFFNESS, FOILS_TOTAL_THRUST_VR, FOIL_PITCH_COMMAND_K,
-    FOIL_SLOTS, MAX_FOIL_PITCH_RAD,
+    foil_value_reference, key_index, unit_definition, units, variable, variable_index, variables,
+    BaseUnitExponents, Causality, DisplayUnit, FoilOut, FoilParam, Initial, Key, Start,
+    UnitDefinition, VarType, Variability, Variable, DEFAULT_SPRING_STIFFNESS,
+    FOILS_TOTAL_THRUST_VR, FOIL_PITCH_COMMAND_K, FOIL_SLOTS, MAX_FOIL_PITCH_RAD,
 };
 pub use xml::{
     model_description_xml, DEFAULT_START_TIME_S, DEFAULT_STEP_SIZE_S, DEFAULT_STOP_TIME_S,

@@ -1,9 +1,10 @@
 //! The variable table (DESIGN.md "Interface contract"). SI units; display units deg and kn.
 
+use std::collections::HashMap;
 use std::f64::consts::PI;
 use std::sync::LazyLock;
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum VarType {
     Real,
     Integer,
@@ -105,6 +106,7 @@ pub enum Key {
     HullLCB,
     HullKB,
     HullKGOut,
+    SolverStepUsed,
     NaturalPeriod(usize),
     // Foils 0..FOIL_SLOTS-1 (the FMU's foil[1]..foil[4])
     FoilParameter(usize, FoilParam),
@@ -390,7 +392,7 @@ static VARIABLES: &[Variable] = &[
     param("ship.forced.heavePhase", 57, Key::ForcedPhase(1), Start::Real(0.0), Some("rad"), DEG, Some(-100.0), Some(100.0), "Phase of the forced heave, A cos(w t + phase)"),
     param("ship.forced.rollPhase", 58, Key::ForcedPhase(2), Start::Real(0.0), Some("rad"), DEG, Some(-100.0), Some(100.0), "Phase of the forced roll, A cos(w t + phase)"),
     param("ship.forced.pitchPhase", 59, Key::ForcedPhase(3), Start::Real(0.0), Some("rad"), DEG, Some(-100.0), Some(100.0), "Phase of the forced pitch, A cos(w t + phase)"),
-    param("solver.step", 40, Key::SolverStep, Start::Real(0.01), Some("s"), None, Some(1e-4), Some(0.1), "Largest internal RK4 step; each communication step is split into equal sub-steps"),
+    param("solver.step", 40, Key::SolverStep, Start::Real(0.0), Some("s"), None, Some(0.0), Some(0.1), "Largest internal RK4 step; each communication step is split into equal sub-steps. 0: chosen from the ship's fastest linear modes and the sea's highest encounter frequency (solver.stepUsed)"),
     // --- inputs (100..199)
     input("ship.externalForce.sway", 100, 0, "N", "External force on the ship, sway (to port), at G"),
     input("ship.externalForce.heave", 101, 1, "N", "External force on the ship, heave (up), at G"),
@@ -449,6 +451,7 @@ static VARIABLES: &[Variable] = &[
     calculated("hull.naturalPeriod.heave", 310, Key::NaturalPeriod(1), "s", "Undamped heave natural period at speed, with added mass"),
     calculated("hull.naturalPeriod.roll", 311, Key::NaturalPeriod(2), "s", "Undamped roll natural period at speed, with added mass; 0 when ship.restraint holds roll"),
     calculated("hull.naturalPeriod.pitch", 312, Key::NaturalPeriod(3), "s", "Undamped pitch natural period at speed, with added mass"),
+    calculated("solver.stepUsed", 313, Key::SolverStepUsed, "s", "Largest internal RK4 step in use: solver.step, or the automatic one"),
 ];
 
 /// Every variable, in value-reference order within each group (the ship's, then the foils').
@@ -471,9 +474,28 @@ pub fn variables() -> &'static [Variable] {
 
 /// The variable of a value reference and type, if any.
 pub fn variable(value_reference: u32, var_type: VarType) -> Option<&'static Variable> {
-    variables()
-        .iter()
-        .find(|v| v.value_reference == value_reference && v.var_type == var_type)
+    variable_index(value_reference, var_type).map(|i| &variables()[i])
+}
+
+/// The index in `variables()` of the variable with this value reference and type: a hash
+/// lookup, as every fmi2Get/Set of every variable goes through it.
+pub fn variable_index(value_reference: u32, var_type: VarType) -> Option<usize> {
+    static INDEX: LazyLock<HashMap<(u32, VarType), usize>> = LazyLock::new(|| {
+        let all = variables();
+        (0..all.len())
+            .map(|i| ((all[i].value_reference, all[i].var_type), i))
+            .collect()
+    });
+    INDEX.get(&(value_reference, var_type)).copied()
+}
+
+/// The index in `variables()` of the variable of `key`.
+pub fn key_index(key: Key) -> Option<usize> {
+    static INDEX: LazyLock<HashMap<Key, usize>> = LazyLock::new(|| {
+        let all = variables();
+        (0..all.len()).map(|i| (all[i].key, i)).collect()
+    });
+    INDEX.get(&key).copied()
 }
 
 // ---------------------------------------------------------------------------------------------

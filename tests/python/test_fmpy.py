@@ -277,12 +277,21 @@ def test_reset_and_reinitialisation_reproduce_a_fresh_instance(new_slave, md):
     assert trajectory(used, vrs, 0.0, 600) == reference
 
 
-def test_step_sizes_from_1e_6_to_10_s_agree_with_a_fine_reference(new_slave, md):
+def test_step_sizes_from_1e_6_to_10_s_agree_with_a_fine_reference(new_slave, md, var):
     outs = real_outputs(md)
     vrs = [v.valueReference for v in outs]
     h_ref = 0.001
     t_end = 30.0
-    ref = new_slave(name="reference")
+    # An explicit solver.step, so that the communication step only moves the sub-steps (the
+    # automatic step is checked against the fine reference in the Rust tests).
+    solver_step = var["solver.step"].valueReference
+
+    def fixed_step_slave(name):
+        s = new_slave(name=name)
+        s.fmu.setReal([solver_step], [0.01])
+        return s
+
+    ref = fixed_step_slave("reference")
     ref.init()
     ref_rows = run_steps(ref, vrs, 0.0, h_ref, round(t_end / h_ref))
     # Per-output scale: the largest value of the reference (floor for outputs that stay ~0).
@@ -304,7 +313,7 @@ def test_step_sizes_from_1e_6_to_10_s_agree_with_a_fine_reference(new_slave, md)
     # (h, simulated time): the smallest steps run a short window, compared at its end.
     for h, t in [(1e-6, 0.01), (1e-5, 0.1), (1e-4, 1.0), (0.006, t_end), (0.05, t_end),
                  (0.3, t_end), (1.5, t_end), (10.0, t_end)]:
-        s = new_slave(name=f"h{h}")
+        s = fixed_step_slave(f"h{h}")
         s.init()
         last = run_steps(s, vrs, 0.0, h, round(t / h))[-1]
         expected = ref_rows[round(t / h_ref) - 1]
@@ -347,15 +356,28 @@ def test_the_vertical_wing_keel_in_beam_seas_through_simulate_fmu(fmu):
 def test_a_commanded_foil_follows_its_pitch_command_input(new_slave, var):
     # Calm water, foil[1] in pitchMode 3 (tau 0.2 s, rate limit 0.5 rad/s): a step to 0.05 rad
     # (below r tau = 0.1 rad: no rate limiting) is theta = 0.05 (1 - exp(-t/tau)).
-    s = new_slave()
-    s.setInteger([var["wave.kind"].valueReference], [0])
-    s.setInteger([var["foil[1].pitchMode"].valueReference], [3])
-    s.init()
-    s.setReal([var["foil[1].pitchCommand"].valueReference], [0.05])
-    rows = run_steps(s, [var["foil[1].pitchAngle"].valueReference], 0.0, H, 40)
-    for i, (theta,) in enumerate(rows):
-        t = (i + 1) * H
-        assert theta == pytest.approx(0.05 * (1.0 - math.exp(-t / 0.2)), abs=1e-7), t
+    # With solver.step = 0.01 s, RK4 is within 1e-7 rad of the exponential; with the automatic
+    # step (solver.stepUsed) the angles are RK4's own discrete solution of the lag,
+    # 0.05 (1 - R(h/tau)^n) with R(x) = 1 - x + x^2/2 - x^3/6 + x^4/24, to round-off.
+    for solver_step in (0.01, 0.0):
+        s = new_slave(name=f"step{solver_step}")
+        s.setInteger([var["wave.kind"].valueReference], [0])
+        s.setInteger([var["foil[1].pitchMode"].valueReference], [3])
+        s.setReal([var["solver.step"].valueReference], [solver_step])
+        s.init()
+        h_used = s.getReal([var["solver.stepUsed"].valueReference])[0]
+        substeps = math.ceil(H / h_used * (1.0 - 1e-12))
+        x = H / substeps / 0.2
+        r = 1.0 - x + x ** 2 / 2.0 - x ** 3 / 6.0 + x ** 4 / 24.0
+        s.setReal([var["foil[1].pitchCommand"].valueReference], [0.05])
+        rows = run_steps(s, [var["foil[1].pitchAngle"].valueReference], 0.0, H, 40)
+        for i, (theta,) in enumerate(rows):
+            t = (i + 1) * H
+            if solver_step > 0.0:
+                assert theta == pytest.approx(0.05 * (1.0 - math.exp(-t / 0.2)), abs=1e-7), t
+            else:
+                assert theta == pytest.approx(0.05 * (1.0 - r ** (substeps * (i + 1))),
+                                              abs=1e-14), (t, h_used)
     # Outside [-0.5, 0.5] rad (or NaN) the command is refused with a log naming it.
     for bad in (0.6, math.nan):
         with pytest.raises(FMICallException):

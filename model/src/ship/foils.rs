@@ -173,6 +173,14 @@ impl ShipFoil {
         })
     }
 
+    /// sqrt(k / I_p) of a spring foil (rad/s): its pitch oscillation out of the water.
+    fn dry_pitch_frequency(&self) -> Option<f64> {
+        match self.pitch {
+            FoilPitch::Spring(sp) => Some((sp.stiffness_nm_per_rad / sp.inertia_kg_m2).sqrt()),
+            _ => None,
+        }
+    }
+
     /// Number of pitch states: theta_rel of the actuator, theta_rel and its rate of a spring.
     fn pitch_states(&self) -> usize {
         match self.pitch {
@@ -181,6 +189,14 @@ impl ShipFoil {
             FoilPitch::Spring(_) => 2,
         }
     }
+}
+
+/// What a ship outputs at the current instant besides its state: the accelerations of the
+/// four dofs and each attached foil's outputs.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ShipOutputs {
+    pub acceleration: [f64; 4],
+    pub foils: Vec<ShipFoilOutput>,
 }
 
 /// Outputs of one attached foil at the current instant.
@@ -259,10 +275,32 @@ impl CouplingResidual {
 /// Running integrals per foil: thrust impulse, actuation, ship, wave and dissipated work.
 const FOIL_INTEGRALS: usize = 5;
 /// Fixed-point iterations on the accelerations (at most `TimeDomainOptions::
-/// max_coupling_iterations`) stop when the change is below this, relative to the acceleration
-/// (far below the RK4 error of a step; the contraction per pass is ~1e-3 when the foil stalls,
-/// much smaller otherwise).
-const ACCELERATION_TOLERANCE: f64 = 1e-10;
+/// max_coupling_iterations`) stop when the next iterate is within this of the fixed point,
+/// relative to the acceleration (`within_tolerance`; far below the RK4 error of a step; the
+/// contraction per pass is ~1e-3 when the foil stalls, much smaller otherwise).
+pub(super) const ACCELERATION_TOLERANCE: f64 = 1e-10;
+/// ... and for the Jacobian of `Ship::linear_modes`, whose differences of
+/// `LINEARISATION_STEP` (1e-6) must see the derivative, not the iteration: 1e-13 / 1e-6 leaves
+/// 1e-7 of an entry.
+pub(super) const LINEARISATION_TOLERANCE: f64 = ACCELERATION_TOLERANCE * CONTRACTION_BOUND;
+/// The contraction per pass that `within_tolerance` assumes at least (see above).
+const CONTRACTION_BOUND: f64 = 1e-3;
+
+/// Whether a pass whose relative change was `change` (and `previous` in the pass before, 0 for
+/// the first) leaves the next iterate within `tolerance` of the fixed point: the
+/// a-posteriori bound of a contraction, change rho / (1 - rho), with rho the measured ratio of
+/// the last two changes but at least `CONTRACTION_BOUND` (the first passes from a warm start
+/// remove its linear part at once and would understate it). NaN is never within it.
+fn within_tolerance(change: f64, previous: f64, tolerance: f64) -> bool {
+    let measured = if previous > 0.0 {
+        change / previous
+    } else {
+        0.0
+    };
+    let rho = measured.max(CONTRACTION_BOUND);
+    rho < 1.0 && change * rho / (1.0 - rho) <= tolerance
+}
+
 /// A fixed point that stops unconverged is reported only above this relative change: below
 /// it the forces are within 1e-6 of the converged ones (far below the step's RK4 error) and the
 /// iteration is stalled at round-off.
@@ -306,12 +344,62 @@ pub(super) struct FoilCoupling {
     pub(super) end: usize,
 }
 
-/// The coupled evaluation at one instant.
-pub(super) struct CoupledSolution {
-    pub(super) acceleration: [f64; 4],
-    foils: Vec<FoilEvaluation>,
+/// The coupled solution of the previous evaluation, where the next fixed point starts.
+#[derive(Debug, Clone, Default, PartialEq)]
+struct WarmStart {
+    acceleration: Option<[f64; 4]>,
+    pitch_acceleration: Vec<f64>,
 }
 
+/// The foil coupling's working storage: kept by the ship between steps, so that a step
+/// allocates nothing once one has run. After a successful `Dynamics::coupled` it holds each
+/// foil's evaluation.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub(super) struct CouplingScratch {
+    warm: WarmStart,
+    /// Kinematics at a time that is not a stage time of the step (outputs, linearisation).
+    kinematics: FoilKinematics,
+    distinct: Vec<crate::waves::WaveKinematics>,
+    waves: Vec<FoilWaves>,
+    inputs: Vec<crate::foil::FoilInput>,
+    evaluations: Vec<FoilEvaluation>,
+    pitch_acceleration: Vec<f64>,
+}
+
+impl CouplingScratch {
+    /// The next fixed point starts from rest.
+    pub(super) fn forget_warm_start(&mut self) {
+        self.warm.acceleration = None;
+        self.warm.pitch_acceleration.clear();
+    }
+
+    /// Fresh storage whose fixed point starts where `other`'s last one ended.
+    fn warm_from(other: &Self) -> Self {
+        Self {
+            warm: other.warm.clone(),
+            ..Self::default()
+        }
+    }
+}
+
+/// The foils' wave kinematics at the RK4 stage times of a sub-step, with their storage.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub(super) struct StageKinematics {
+    pub(super) stages: [(f64, FoilKinematics); 3],
+    distinct: Vec<crate::waves::WaveKinematics>,
+}
+
+impl StageKinematics {
+    /// Fills the stages for the sea at the stage times `stages`.
+    pub(super) fn fill(&mut self, c: &FoilCoupling, waves: &WaveField, stages: &[WaveTime; 3]) {
+        for ((t, k), wt) in self.stages.iter_mut().zip(stages) {
+            *t = wt.time_s();
+            c.wave_kinematics_into(waves, wt, &mut self.distinct, k);
+        }
+    }
+}
+
+#[derive(Debug, Clone, Default, PartialEq)]
 struct FoilEvaluation {
     output: crate::foil::FoilOutput,
     pitch_relative: f64,
@@ -334,6 +422,7 @@ struct FoilEvaluation {
 pub(super) type FoilKinematics = Vec<Vec<crate::waves::WaveKinematics>>;
 
 /// Wave at the strips and at the active rule's reference point of one foil.
+#[derive(Debug, Clone, Default, PartialEq)]
 struct FoilWaves {
     /// Relative inflow seen by each strip (the x velocity: wave minus the strip's surge).
     strips: Vec<crate::foil::StripWave>,
@@ -503,19 +592,31 @@ impl FoilCoupling {
         self.foils.len()
     }
 
-    /// Wave kinematics at every foil's probes at time `t` (one sin/cos per wave component,
-    /// each distinct probe once).
-    pub(super) fn wave_kinematics(&self, waves: &WaveField, t: f64) -> FoilKinematics {
-        let wt = waves.wave_time(t);
-        let distinct: Vec<_> = self
-            .probes
-            .iter()
-            .map(|p| waves.probe_kinematics(p, &wt))
-            .collect();
+    /// The largest pitch natural frequency of the spring foils out of the water (rad/s; 0
+    /// without one): emergence can bring it, and the linear modes at rest do not see it.
+    pub(super) fn fastest_dry_pitch_frequency(&self) -> f64 {
         self.foils
             .iter()
-            .map(|f| f.probe_indices.iter().map(|&i| distinct[i]).collect())
-            .collect()
+            .filter_map(|f| f.foil.dry_pitch_frequency())
+            .fold(0.0, f64::max)
+    }
+
+    /// Wave kinematics at every foil's probes for the sea of `wt` (each distinct probe once)
+    /// into `out`, with `distinct` for the probes' (no allocation once both have held them).
+    fn wave_kinematics_into(
+        &self,
+        waves: &WaveField,
+        wt: &WaveTime,
+        distinct: &mut Vec<crate::waves::WaveKinematics>,
+        out: &mut FoilKinematics,
+    ) {
+        distinct.clear();
+        distinct.extend(self.probes.iter().map(|p| waves.probe_kinematics(p, wt)));
+        out.resize_with(self.foils.len(), Vec::new);
+        for (f, k) in self.foils.iter().zip(out.iter_mut()) {
+            k.clear();
+            k.extend(f.probe_indices.iter().map(|&i| distinct[i]));
+        }
     }
 
     /// Lag states at rest, pitch at its start (spring neutral, actuator at 0) and zero
@@ -534,8 +635,15 @@ impl FoilCoupling {
         }
     }
 
-    pub(super) fn write_state_derivatives(&self, solved: &CoupledSolution, dydt: &mut [f64]) {
-        for (f, e) in self.foils.iter().zip(&solved.foils) {
+    /// The foils' state derivatives from the evaluations of a coupled solution (NaN when
+    /// they do not match the foils).
+    pub(super) fn write_state_derivatives(&self, scratch: &CouplingScratch, dydt: &mut [f64]) {
+        let evaluations = &scratch.evaluations;
+        if evaluations.len() != self.foils.len() {
+            dydt[8..self.end].fill(f64::NAN);
+            return;
+        }
+        for (f, e) in self.foils.iter().zip(evaluations) {
             let lag = &mut dydt[f.offset..f.offset + f.n_lag];
             if e.output.state_derivative.len() == lag.len() {
                 lag.copy_from_slice(&e.output.state_derivative);
@@ -550,9 +658,6 @@ impl FoilCoupling {
             dydt[k + 2] = e.ship_power;
             dydt[k + 3] = e.wave_power;
             dydt[k + 4] = e.dissipated_power;
-        }
-        if solved.foils.len() != self.foils.len() {
-            dydt[8..self.end].fill(f64::NAN);
         }
     }
 }
@@ -639,12 +744,17 @@ fn distinct_probe(
 /// stability limit (2.8 for an undamped oscillator): omega = sqrt(k / I), h the solver step;
 /// refuse omega h > 2 rather than integrate a blow-up. I = I_p + I_a submerged; the check
 /// takes I_p alone, the foil's fastest pitch, out of the water (waves and motions can bring
-/// any strip out).
+/// any strip out). With the automatic step (`solver_step_s` 0) the smallest step is checked.
 fn check_spring_step(f: &ShipFoil, number: usize, solver_step_s: f64) -> Result<()> {
     let FoilPitch::Spring(sp) = f.pitch else {
         return Ok(());
     };
     let omega = (sp.stiffness_nm_per_rad / sp.inertia_kg_m2).sqrt();
+    let solver_step_s = if solver_step_s == 0.0 {
+        super::SMALLEST_STEP_S
+    } else {
+        solver_step_s
+    };
     if omega * solver_step_s > 2.0 {
         return Err(crate::error::invalid(
             &format!("foil[{number}].springStiffness"),
@@ -677,40 +787,33 @@ impl AttachedFoil {
     /// The waves the strips see for the kinematics `kin` (from `wave_kinematics`) and the
     /// ship state `y`: the submergence below the instantaneous surface, and the axial inflow
     /// carrying the strip's fore-aft velocity from the ship's pitch, (z - zG) pitch rate.
-    fn waves(&self, kin: &[crate::waves::WaveKinematics], y: &[f64]) -> FoilWaves {
+    fn waves_into(&self, kin: &[crate::waves::WaveKinematics], y: &[f64], out: &mut FoilWaves) {
         let [_, yp, zp] = self.foil.pivot_m;
         let vertical = self.vertical();
         // The foil normal: ship y for a vertical foil, z for a horizontal one.
         let n_axis = if vertical { 1 } else { 2 };
         let strips = &self.foil.foil.geometry.strips;
-        let mut wave_velocity_x = Vec::with_capacity(strips.len());
-        let strips = strips
-            .iter()
-            .zip(kin)
-            .map(|(st, k)| {
-                let s = st.span_coordinate_m;
-                let (ys, zs) = if vertical { (yp, zp + s) } else { (yp + s, zp) };
-                let z_now =
-                    zs + crate::dof::vertical_displacement(y[1], y[2], y[3], self.x_rel_g, ys);
-                let surge = (self.z_rel_g + zs - zp) * y[7];
-                wave_velocity_x.push(k.velocity_m_s[0]);
-                crate::foil::StripWave {
-                    velocity_x_m_s: k.velocity_m_s[0] - surge,
-                    velocity_n_m_s: k.velocity_m_s[n_axis],
-                    acceleration_n_m_s2: k.acceleration_m_s2[n_axis],
-                    submergence_m: k.elevation_m - z_now,
-                }
-            })
-            .collect();
+        let wave_velocity_x = &mut out.wave_velocity_x;
+        wave_velocity_x.clear();
+        out.strips.clear();
+        out.strips.extend(strips.iter().zip(kin).map(|(st, k)| {
+            let s = st.span_coordinate_m;
+            let (ys, zs) = if vertical { (yp, zp + s) } else { (yp + s, zp) };
+            let z_now = zs + crate::dof::vertical_displacement(y[1], y[2], y[3], self.x_rel_g, ys);
+            let surge = (self.z_rel_g + zs - zp) * y[7];
+            wave_velocity_x.push(k.velocity_m_s[0]);
+            crate::foil::StripWave {
+                velocity_x_m_s: k.velocity_m_s[0] - surge,
+                velocity_n_m_s: k.velocity_m_s[n_axis],
+                acceleration_n_m_s2: k.acceleration_m_s2[n_axis],
+                submergence_m: k.elevation_m - z_now,
+            }
+        }));
         let reference = kin.last().copied().unwrap_or_default();
-        FoilWaves {
-            strips,
-            wave_velocity_x,
-            reference_normal_velocity: reference.velocity_m_s[n_axis],
-            reference_normal_acceleration: reference.acceleration_m_s2[n_axis],
-            reference_axial_velocity: reference.velocity_m_s[0],
-            reference_axial_acceleration: reference.acceleration_m_s2[0],
-        }
+        out.reference_normal_velocity = reference.velocity_m_s[n_axis];
+        out.reference_normal_acceleration = reference.acceleration_m_s2[n_axis];
+        out.reference_axial_velocity = reference.velocity_m_s[0];
+        out.reference_axial_acceleration = reference.acceleration_m_s2[0];
     }
 
     /// Calm deep water at the strips' mean positions.
@@ -844,6 +947,28 @@ impl AttachedFoil {
         spring_pitch_acceleration: f64,
         drive: PitchDrive,
     ) -> Result<FoilEvaluation> {
+        let mut evaluation = FoilEvaluation::default();
+        let mut input = crate::foil::FoilInput::default();
+        self.evaluate_into(
+            (u, y, xdd),
+            waves,
+            (spring_pitch_acceleration, drive),
+            &mut input,
+            &mut evaluation,
+        )?;
+        Ok(evaluation)
+    }
+
+    /// `evaluate` into `evaluation`, with `input` for the strips' inputs (no allocation once
+    /// both have held this foil's).
+    fn evaluate_into(
+        &self,
+        (u, y, xdd): (f64, &[f64], &[f64; 4]),
+        waves: &FoilWaves,
+        (spring_pitch_acceleration, drive): (f64, PitchDrive),
+        input: &mut crate::foil::FoilInput,
+        evaluation: &mut FoilEvaluation,
+    ) -> Result<()> {
         let (x, xd) = (&y[..4], &y[4..8]);
         let h = self.pivot_normal(x);
         let hd = self.pivot_normal(xd);
@@ -894,8 +1019,10 @@ impl AttachedFoil {
             pitch_acceleration_rad_s2: acceleration,
         };
         let foil = &self.foil.foil;
-        let input = crate::foil::FoilInput::rigid(&foil.geometry, &motion, &waves.strips)?;
-        let out = foil.evaluate(&y[self.offset..self.offset + self.n_lag], &input)?;
+        input.set_rigid(&foil.geometry, &motion, &waves.strips)?;
+        let lag = &y[self.offset..self.offset + self.n_lag];
+        foil.evaluate_into(lag, input, &mut evaluation.output)?;
+        let out = &evaluation.output;
         // The moment the pitch mechanism passes to the hull (in the sense of theta): the
         // water's pivot moment for a held pitch; the spring and damper's for a spring foil.
         let (joint_moment, mut pitch_state_derivative, pitch_acceleration) = match self.foil.pitch {
@@ -948,35 +1075,41 @@ impl AttachedFoil {
             .zip(&waves.wave_velocity_x)
             .map(|((s, w), u_w)| s.normal_force_n * w.velocity_n_m_s + s.thrust_n * u_w)
             .sum();
-        Ok(FoilEvaluation {
-            pitch_relative: pitch.relative,
-            pitch_relative_rate: pitch.relative_rate,
-            pitch_absolute: pitch.relative - ship_pitch,
-            pivot_motion: h,
-            generalized,
-            yaw_moment,
-            actuation_power: -joint_moment * pitch.relative_rate,
-            ship_power,
-            wave_power,
-            dissipated_power: out.drag_power_w + out.wake_power_w,
-            pitch_state_derivative,
-            pitch_acceleration,
-            output: out,
-        })
+        evaluation.dissipated_power = out.drag_power_w + out.wake_power_w;
+        evaluation.pitch_relative = pitch.relative;
+        evaluation.pitch_relative_rate = pitch.relative_rate;
+        evaluation.pitch_absolute = pitch.relative - ship_pitch;
+        evaluation.pivot_motion = h;
+        evaluation.generalized = generalized;
+        evaluation.yaw_moment = yaw_moment;
+        evaluation.actuation_power = -joint_moment * pitch.relative_rate;
+        evaluation.ship_power = ship_power;
+        evaluation.wave_power = wave_power;
+        evaluation.pitch_state_derivative = pitch_state_derivative;
+        evaluation.pitch_acceleration = pitch_acceleration;
+        Ok(())
     }
 }
 
 impl Dynamics<'_> {
-    /// Accelerations and foil forces at (t, y): (M + A_inf + M_f) xdd = F(x, xd) + Q(xdd) +
-    /// M_f xdd solved by fixed-point iteration from xdd = 0 (Q contains -M_f xdd to first order,
-    /// so the iteration only resolves the small remainder), together with each spring foil's
-    /// pitch acceleration. A failed foil evaluation (non-finite state) yields NaN, which
-    /// `advance` reports.
-    pub(super) fn coupled(&self, c: &FoilCoupling, t: f64, y: &[f64]) -> CoupledSolution {
-        let failed = || CoupledSolution {
-            acceleration: [f64::NAN; 4],
-            foils: Vec::new(),
-        };
+    /// Accelerations at (t, y) with the foils: (M + A_inf + M_f) xdd = F(x, xd) + Q(xdd) +
+    /// M_f xdd solved by fixed-point iteration (Q contains -M_f xdd to first order, so the
+    /// iteration only resolves the small remainder), together with each spring foil's pitch
+    /// acceleration; from the previous stage's solution while the ship advances, from rest
+    /// otherwise (the Jacobian's differences need a history-free derivative). Each foil's
+    /// evaluation is left in the scratch. None when a foil evaluation failed (a non-finite
+    /// state), which `advance` reports.
+    pub(super) fn coupled(&self, c: &FoilCoupling, t: f64, y: &[f64]) -> Option<[f64; 4]> {
+        let mut guard = self.scratch.borrow_mut();
+        let CouplingScratch {
+            warm,
+            kinematics: computed,
+            distinct,
+            waves,
+            inputs,
+            evaluations,
+            pitch_acceleration: pitch_acc,
+        } = &mut *guard;
         // A prescribed motion fixes the accelerations: only the spring foils' pitch
         // accelerations are iterated, and the hull's forces are not needed.
         let prescribed = self.prescribed(t).map(|[_, _, a]| a);
@@ -985,38 +1118,65 @@ impl Dynamics<'_> {
         } else {
             self.hull_force(t, y)
         };
-        // Kinematics at the RK4 stage times come from the step's cache (they depend on time
-        // only); one sin/cos per wave component otherwise.
-        let computed;
+        // Kinematics at the RK4 stage times come from the step's (they depend on time only);
+        // one sin/cos per wave component otherwise.
         let kinematics = match self.foil_kinematics.iter().find(|(ts, _)| *ts == t) {
             Some((_, k)) => k,
             None => {
-                computed = c.wave_kinematics(self.waves, t);
-                &computed
+                c.wave_kinematics_into(self.waves, &self.waves.wave_time(t), distinct, computed);
+                &*computed
             }
         };
-        let waves: Vec<FoilWaves> = c
-            .foils
-            .iter()
-            .zip(kinematics)
-            .map(|(f, k)| f.waves(k, y))
-            .collect();
+        let n = c.foils.len();
+        waves.resize_with(n, FoilWaves::default);
+        inputs.resize_with(n, Default::default);
+        evaluations.resize_with(n, FoilEvaluation::default);
+        for ((f, k), w) in c.foils.iter().zip(kinematics).zip(waves.iter_mut()) {
+            f.waves_into(k, y, w);
+        }
         let drive = |i: usize| PitchDrive {
             time_s: t,
             command_rad: self.pitch_commands.get(i).copied().unwrap_or(0.0),
         };
-        let mut xdd = prescribed.unwrap_or([0.0; 4]);
-        let mut pitch_acc = vec![0.0; c.foils.len()];
-        let mut evaluations = Vec::with_capacity(c.foils.len());
+        let mut xdd = match (prescribed, warm.acceleration) {
+            (Some(a), _) => a,
+            (None, Some(a)) if self.warm_starts => a,
+            _ => [0.0; 4],
+        };
+        pitch_acc.clear();
+        if self.warm_starts && warm.pitch_acceleration.len() == n {
+            pitch_acc.extend_from_slice(&warm.pitch_acceleration);
+        } else {
+            pitch_acc.resize(n, 0.0);
+        }
+        let waves = &*waves;
+        let evaluate_all = |xdd: &[f64; 4],
+                            pitch_acc: &[f64],
+                            inputs: &mut [crate::foil::FoilInput],
+                            evaluations: &mut [FoilEvaluation]|
+         -> Option<()> {
+            for (i, f) in c.foils.iter().enumerate() {
+                f.evaluate_into(
+                    (c.speed_m_s, y, xdd),
+                    &waves[i],
+                    (pitch_acc[i], drive(i)),
+                    &mut inputs[i],
+                    &mut evaluations[i],
+                )
+                .ok()?;
+            }
+            Some(())
+        };
         let mut residual = (0.0, None);
+        let mut converged = false;
         for _ in 0..c.max_iterations {
+            if evaluate_all(&xdd, pitch_acc, inputs, evaluations).is_none() {
+                evaluations.clear();
+                return None;
+            }
             let mut rhs = base + c.foil_mass * Vector4::from(xdd);
-            evaluations.clear();
             let mut pitch_change = (0.0f64, 0);
-            for (i, (f, w)) in c.foils.iter().zip(&waves).enumerate() {
-                let Ok(e) = f.evaluate(c.speed_m_s, y, &xdd, w, pitch_acc[i], drive(i)) else {
-                    return failed();
-                };
+            for (i, e) in evaluations.iter().enumerate() {
                 rhs += Vector4::from(e.generalized);
                 let d = (e.pitch_acceleration - pitch_acc[i]).abs();
                 let relative = d / (e.pitch_acceleration.abs() + PITCH_ACCELERATION_FLOOR);
@@ -1024,7 +1184,6 @@ impl Dynamics<'_> {
                     pitch_change = (relative, i);
                 }
                 pitch_acc[i] = e.pitch_acceleration;
-                evaluations.push(e);
             }
             let next = match prescribed {
                 Some(a) => Vector4::from(a),
@@ -1034,43 +1193,39 @@ impl Dynamics<'_> {
             let size = next.iter().map(|v| v.abs()).fold(0.0, f64::max);
             xdd = [next[0], next[1], next[2], next[3]];
             let ship_change = change / size.max(f64::MIN_POSITIVE);
+            let previous = residual.0;
             residual = if pitch_change.0 > ship_change {
                 (pitch_change.0, Some(pitch_change.1))
             } else {
                 (ship_change, None)
             };
-            if !(change > ACCELERATION_TOLERANCE * size)
-                && !(pitch_change.0 > ACCELERATION_TOLERANCE)
-            {
+            if within_tolerance(residual.0, previous, self.coupling_tolerance) {
                 // The forces of this pass belong to accelerations within the tolerance.
-                return CoupledSolution {
-                    acceleration: xdd,
-                    foils: evaluations,
-                };
+                converged = true;
+                break;
             }
         }
-        // Not converged in `max_iterations`: forces consistent with the last iterate,
-        // and the residual kept for `Ship::take_coupling_residual`.
-        if residual.0 > REPORTED_RESIDUAL {
-            let this = CouplingResidual {
-                time_s: t,
-                relative_change: residual.0,
-                foil: residual.1,
-            };
-            self.unconverged
-                .set(Some(this.worse(self.unconverged.get())));
+        if !converged {
+            // Not converged in `max_iterations`: forces consistent with the last iterate,
+            // and the residual kept for `Ship::take_coupling_residual`.
+            if residual.0 > REPORTED_RESIDUAL {
+                let this = CouplingResidual {
+                    time_s: t,
+                    relative_change: residual.0,
+                    foil: residual.1,
+                };
+                self.unconverged
+                    .set(Some(this.worse(self.unconverged.get())));
+            }
+            if evaluate_all(&xdd, pitch_acc, inputs, evaluations).is_none() {
+                evaluations.clear();
+                return None;
+            }
         }
-        evaluations.clear();
-        for (i, (f, w)) in c.foils.iter().zip(&waves).enumerate() {
-            let Ok(e) = f.evaluate(c.speed_m_s, y, &xdd, w, pitch_acc[i], drive(i)) else {
-                return failed();
-            };
-            evaluations.push(e);
-        }
-        CoupledSolution {
-            acceleration: xdd,
-            foils: evaluations,
-        }
+        warm.acceleration = Some(xdd);
+        warm.pitch_acceleration.clear();
+        warm.pitch_acceleration.extend_from_slice(pitch_acc);
+        Some(xdd)
     }
 }
 
@@ -1082,21 +1237,38 @@ impl Ship {
 
     /// Outputs of every attached foil now (empty for a bare ship).
     pub fn foil_outputs(&self) -> Result<Vec<ShipFoilOutput>> {
+        Ok(self.outputs()?.foils)
+    }
+
+    /// The accelerations and every foil's outputs now, from one coupled evaluation.
+    pub fn outputs(&self) -> Result<ShipOutputs> {
         let Some(c) = &self.coupling else {
-            return Ok(Vec::new());
+            return Ok(ShipOutputs {
+                acceleration: self.acceleration(),
+                foils: Vec::new(),
+            });
         };
-        let solved = self.dynamics().coupled(c, self.time_s, &self.state);
-        if solved.foils.len() != c.foils.len() {
+        // From the last stage's solution of the step, or from rest before a step has run
+        // (as after restoring a state): the two agree within the coupling's tolerance.
+        let scratch = std::cell::RefCell::new(CouplingScratch::warm_from(&self.scratch));
+        let dynamics = Dynamics {
+            warm_starts: true,
+            ..self.dynamics(&scratch)
+        };
+        let acceleration = dynamics.coupled(c, self.time_s, &self.state);
+        let scratch = scratch.into_inner();
+        let Some(acceleration) = acceleration else {
             return Err(ModelError::Numerical {
                 what: "foil forces".into(),
                 reason: format!("foil evaluation failed at t = {} s", self.time_s),
             });
-        }
+        };
         let span = self.time_s - self.average_start_s;
         let mean = |v: f64| if span > 0.0 { v / span } else { 0.0 };
-        Ok(c.foils
+        let foils = c
+            .foils
             .iter()
-            .zip(&solved.foils)
+            .zip(&scratch.evaluations)
             .map(|(f, e)| {
                 let k = f.offset + f.n_lag + f.n_pitch;
                 let s = &self.state[k..k + FOIL_INTEGRALS];
@@ -1130,7 +1302,11 @@ impl Ship {
                     mean_dissipated_power_w: mean(s[4]),
                 }
             })
-            .collect())
+            .collect();
+        Ok(ShipOutputs {
+            acceleration,
+            foils,
+        })
     }
 
     /// The foils' total load on the ship at G from `outputs` (`foil_outputs`): forces surge
@@ -1170,12 +1346,15 @@ impl Ship {
                 reason: format!("foil index {index} with {count} foils"),
             });
         }
-        crate::error::in_range(
-            &format!("foil[{}].pitchCommand", index + 1),
-            angle_rad,
-            -MAX_FOIL_PITCH_RAD,
-            MAX_FOIL_PITCH_RAD,
-        )?;
+        // The name is formatted only for the error (a step passes every command on).
+        if !(angle_rad.abs() <= MAX_FOIL_PITCH_RAD) {
+            crate::error::in_range(
+                &format!("foil[{}].pitchCommand", index + 1),
+                angle_rad,
+                -MAX_FOIL_PITCH_RAD,
+                MAX_FOIL_PITCH_RAD,
+            )?;
+        }
         self.pitch_commands[index] = angle_rad;
         Ok(())
     }
