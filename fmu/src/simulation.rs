@@ -6,7 +6,8 @@
 //! `hull.KG`, `hull.kxx`, `hull.kyy`); hydrodynamics from built-in strip theory
 //! (`hull.database` empty) or a WAMIT database (`hull.database`: a prefix of .1/.3/.hst files,
 //! absolute or relative to the FMU's resources directory); `radiation::fit_database` with the
-//! ship's fit options; the sea from `wave.kind`; `Ship::with_foils` with `solver.step` and the
+//! ship's fit options; the sea from `wave.kind`; `Ship::with_foils` with `solver.step` (0: the
+//! automatic step) and the
 //! dofs `ship.restraint` holds; a free ship whose linearised model has a growing mode at
 //! `ship.speed` is refused, steep seas and finite depth are warned about. `water.depth` 0 is
 //! deep water. Ship time 0 is the experiment's start time.

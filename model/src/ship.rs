@@ -19,6 +19,11 @@
 //! A ship without foils runs exactly the code it ran before. `Ship::set_motion` prescribes the
 //! motion instead (`ShipMotion`: the forced-motion rig and the foil force element of issue 8):
 //! the foils act on it and `Ship::foil_loads_at_g` gives their loads.
+//!
+//! Integration (issue 10): RK4 with a step from `TimeDomainOptions::solver_step_s`, or chosen
+//! from the linear modes and the sea when that is 0 (`automatic_step_s`); the sea is
+//! evaluated once per communication step and rotated to the stage times (`StageWaves`); the
+//! foil coupling's storage is the ship's, so a step allocates nothing once one has run.
 
 use crate::dof::{HEAVE, PITCH, ROLL, SHIP_DOFS};
 use crate::error::{ModelError, Result};
@@ -1287,7 +1292,7 @@ impl Ship {
     }
 
     /// A ship whose RK4 step comes from its dynamics (`automatic_step_s`): the linear modes
-    /// of the same ship at rest in calm water, and the sea's highest encounter frequency.
+    /// of the same ship at rest in calm water, and the sea (`wave_band_frequency`).
     fn with_automatic_step(
         def: &ShipDefinition,
         radiation: &RadiationModel,

@@ -126,7 +126,7 @@ solves the coupled sway-roll and heave-pitch motions of the ship at forward spee
 time domain (Cummins equations with a fitted state-space radiation model; hydrodynamics \
 from built-in strip theory on Lewis sections or from a WAMIT-format database), excited by \
 calm, regular or irregular long- and short-crested seas. Every communication step is \
-integrated with fixed internal RK4 sub-steps of at most <code>solver.step</code>.</p>
+integrated with equal internal RK4 sub-steps of at most <code>solver.step</code>; its default 0 chooses that step from the ship's fastest linear modes and the sea's encounter frequency (reported as <code>solver.stepUsed</code>).</p>
 <h2 id=\"conventions\">Frames, signs and units</h2>
 <ul>
 <li>Ship frame moving with the mean speed U: x forward, y to port, z up; origin midship on \

@@ -1,19 +1,16 @@
-//! Wall time per fmi2DoStep of the packaged FoilHull.fmu through its C API, in the default
-//! sea (10.6 kn, Bretschneider Hs 5 m Tp 11 s, 200 components, head seas) with 0 to 4 foils
-//! enabled: foil[1] the default wing (active pitch), foil[2] the vertical wing-keel, foil[3]
-//! and foil[4] copies of the wing at x = -15 m and x = 5 m; the default configuration (the
-//! wing alone) and the bare ship in calm water (the FMI boundary with the ship's rigid-body
-//! and memory states, without the sea) complete the table. The marginal cost per foil is the
-//! slope of a least-squares line through the 0..4-foil rows. Build the FMU first
-//! (`cargo run --release -p packaging`), then `cargo bench -p foilhull-tests --bench fmu_step`
-//! (`FOILHULL_BENCH_STEPS` overrides the 3000 steps per row; the machine's cores are shared).
-//! The libcosim figures come from `tests/python/bench_libcosim.py`.
-//!
-//! Measured (release, 3000 steps per row, every output read after each step; 2 shared
-//! cores): bare ship in calm water 17 us/DoStep (2900 x real time), bare ship in the sea
-//! 64 us (780 x), 1 foil 506 us (99 x), 2 foils 843 us (59 x), 3 foils 1220 us (41 x),
-//! 4 foils 1763 us (28 x); marginal cost per foil ~380 us/DoStep without the reads (75 us per
-//! RK4 sub-step). README.md "Benchmarks" has the table.
+//! Wall time per fmi2DoStep of the packaged FoilHull.fmu through its C API (issue 10's table):
+//! the default scenario (10.6 kn, Bretschneider Hs 5 m Tp 11 s, 200 components, head seas,
+//! the seed's wing with the active rule) against the bare ship in calm water (the FMI boundary
+//! with the ship's rigid-body and memory states, without the sea or a foil); 0 to 4 foils
+//! (foil[1] the wing, foil[2] the vertical wing-keel, foil[3] and foil[4] copies of the wing at
+//! x = -15 m and x = 5 m); 50 to 800 wave components; a short-crested sea. "Physics" is a
+//! row's cost with every output read after each step minus the calm bare ship's; the marginal
+//! cost per foil is the slope of a least-squares line through the 0..4-foil rows. Build the
+//! FMU first (`cargo run --release -p packaging`), then
+//! `cargo bench -p foilhull-tests --bench fmu_step` (`FOILHULL_BENCH_STEPS` overrides the 3000
+//! steps per row; the machine's cores are shared, so repeat a run before trusting a figure).
+//! The libcosim figures come from `tests/python/bench_libcosim.py`; README.md "Benchmarks"
+//! has the measured table.
 
 use foilhull_tests::importer::{Fmu, ImportError, Status, Value};
 use foilhull_tests::paths::packaged_fmu;
@@ -45,9 +42,26 @@ fn with_foils(count: usize) -> Configuration {
     Configuration { name, values }
 }
 
-/// (instantiate + initialise seconds, seconds per fmi2DoStep, seconds per step with every
-/// Real output read after it).
-fn measure(fmu: &Fmu, config: &Configuration, steps: usize) -> (f64, f64, f64) {
+/// The default scenario (the wing) with `components` wave components.
+fn with_components(name: &'static str, components: i32) -> Configuration {
+    Configuration {
+        name,
+        values: vec![("wave.components", Value::Integer(components))],
+    }
+}
+
+/// What one configuration measured.
+struct Measured {
+    /// Instantiate + initialise (s).
+    init_s: f64,
+    /// Seconds per fmi2DoStep, and per step with every Real output read after it.
+    step_s: f64,
+    step_read_s: f64,
+    /// The RK4 step in use (`solver.stepUsed`, s).
+    solver_step_s: f64,
+}
+
+fn measure(fmu: &Fmu, config: &Configuration, steps: usize) -> Measured {
     let t0 = Instant::now();
     let mut inst = fmu.instantiate("bench", false, false).unwrap();
     inst.setup_experiment(0.0, None).unwrap();
@@ -64,7 +78,8 @@ fn measure(fmu: &Fmu, config: &Configuration, steps: usize) -> (f64, f64, f64) {
         }) => {}
         Err(e) => panic!("{}: fmi2ExitInitializationMode: {e:?}", config.name),
     }
-    let init = t0.elapsed().as_secs_f64();
+    let init_s = t0.elapsed().as_secs_f64();
+    let solver_step_s = inst.get_real_by_name("solver.stepUsed").unwrap();
     let outputs: Vec<u32> = fmu
         .description()
         .variables
@@ -78,15 +93,20 @@ fn measure(fmu: &Fmu, config: &Configuration, steps: usize) -> (f64, f64, f64) {
         inst.do_step(t, STEP_S).unwrap();
         t += STEP_S;
     }
-    let bare = t1.elapsed().as_secs_f64() / steps as f64;
+    let step_s = t1.elapsed().as_secs_f64() / steps as f64;
     let t2 = Instant::now();
     for _ in 0..steps {
         inst.do_step(t, STEP_S).unwrap();
         t += STEP_S;
         std::hint::black_box(inst.get_real(&outputs).unwrap());
     }
-    let read = t2.elapsed().as_secs_f64() / steps as f64;
-    (init, bare, read)
+    let step_read_s = t2.elapsed().as_secs_f64() / steps as f64;
+    Measured {
+        init_s,
+        step_s,
+        step_read_s,
+        solver_step_s,
+    }
 }
 
 /// Slope of the least-squares line through (i, y_i).
@@ -115,16 +135,11 @@ fn main() {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(3000);
-    println!("FoilHull.fmu through the C API, {steps} steps of {STEP_S} s (5 RK4 sub-steps each):");
-    println!("configuration              init (s)   us/DoStep   us/DoStep+reads   x real time");
-    let row = |name: &str, (init, bare, read): (f64, f64, f64)| {
-        println!(
-            "{name:<26} {init:8.3} {:11.1} {:17.1} {:13.0}",
-            1e6 * bare,
-            1e6 * read,
-            STEP_S / read
-        );
-    };
+    println!("FoilHull.fmu through the C API, {steps} steps of {STEP_S} s per row:");
+    println!(
+        "configuration              init (s)  RK4 step (s)  us/DoStep  us/DoStep+reads  \
+         physics (us)  x real time"
+    );
     let calm = Configuration {
         name: "bare ship, calm water",
         values: vec![
@@ -133,27 +148,54 @@ fn main() {
         ],
     };
     let calm_row = measure(&fmu, &calm, steps);
-    row(calm.name, calm_row);
+    let row = |name: &str, m: &Measured| {
+        println!(
+            "{name:<26} {:8.3} {:13.4} {:10.1} {:16.1} {:13.1} {:12.0}",
+            m.init_s,
+            m.solver_step_s,
+            1e6 * m.step_s,
+            1e6 * m.step_read_s,
+            1e6 * (m.step_read_s - calm_row.step_read_s),
+            STEP_S / m.step_read_s
+        );
+    };
+    row(calm.name, &calm_row);
     let mut per_count = Vec::new();
     for count in 0..=4 {
         let config = with_foils(count);
         let m = measure(&fmu, &config, steps);
-        row(config.name, m);
+        row(config.name, &m);
         per_count.push(m);
     }
-    let bare: Vec<f64> = per_count.iter().map(|m| m.1).collect();
-    let read: Vec<f64> = per_count.iter().map(|m| m.2).collect();
+    let bare: Vec<f64> = per_count.iter().map(|m| m.step_s).collect();
+    let read: Vec<f64> = per_count.iter().map(|m| m.step_read_s).collect();
     println!(
         "marginal cost per foil (least-squares slope over 0..4 foils): {:.1} us/DoStep, {:.1} \
-         us/DoStep with the reads ({:.1} us per RK4 sub-step)",
+         us/DoStep with the reads",
         1e6 * slope(&bare),
         1e6 * slope(&read),
-        1e6 * slope(&bare) / 5.0
     );
+    println!("the default wing in seas of 50 to 800 components, and short-crested:");
+    let mut per_component = Vec::new();
+    for (name, n) in [
+        ("  50 components", 50),
+        (" 100 components", 100),
+        (" 400 components", 400),
+        (" 800 components", 800),
+    ] {
+        let m = measure(&fmu, &with_components(name, n), steps);
+        row(name, &m);
+        per_component.push((n, m.step_read_s - calm_row.step_read_s));
+    }
+    let short = Configuration {
+        name: "short-crested, 200",
+        values: vec![("wave.kind", Value::Integer(3))],
+    };
+    row(short.name, &measure(&fmu, &short, steps));
+    let (n0, c0) = per_component[0];
+    let (n1, c1) = per_component[per_component.len() - 1];
     println!(
-        "sea + radiation physics of the bare ship: {:.1} us/step; FMI boundary with the ship's \
-         rigid-body and memory states (calm water): {:.1} us/step",
-        1e6 * (read[0] - calm_row.2),
-        1e6 * calm_row.2
+        "physics cost per wave component (50 -> 800 components): {:.3} us",
+        1e6 * (c1 - c0) / (n1 - n0) as f64
     );
 }
