@@ -9,8 +9,9 @@
 //! FMU first (`cargo run --release -p packaging`), then
 //! `cargo bench -p foilhull-tests --bench fmu_step` (`FOILHULL_BENCH_STEPS` overrides the 3000
 //! steps per row; the machine's cores are shared, so repeat a run before trusting a figure).
-//! The libcosim figures come from `tests/python/bench_libcosim.py`; README.md "Benchmarks"
-//! has the measured table.
+//! `FOILHULL_BENCH_LONG=1` adds the default scenario over 24 h simulated (cost after 1 h and
+//! 2 h, resident memory after 1 h and 24 h). The libcosim figures come from
+//! `tests/python/bench_libcosim.py`; README.md "Benchmarks" has the measured table.
 
 use foilhull_tests::importer::{Fmu, ImportError, Status, Value};
 use foilhull_tests::paths::packaged_fmu;
@@ -109,6 +110,62 @@ fn measure(fmu: &Fmu, config: &Configuration, steps: usize) -> Measured {
     }
 }
 
+/// Resident set size of this process (bytes), from /proc/self/statm.
+fn resident_bytes() -> f64 {
+    let statm = std::fs::read_to_string("/proc/self/statm").unwrap_or_default();
+    let pages: f64 = statm
+        .split_whitespace()
+        .nth(1)
+        .and_then(|p| p.parse().ok())
+        .unwrap_or(f64::NAN);
+    pages * 4096.0
+}
+
+/// The default scenario over 24 h simulated: the cost of `steps` steps after 1 h and after
+/// 2 h, and the resident memory after 1 h and after 24 h (`FOILHULL_BENCH_LONG=1`; about
+/// 1.7 million steps, a few minutes).
+fn long_run(fmu: &Fmu, steps: usize) {
+    let mut inst = fmu.instantiate("long", false, false).unwrap();
+    inst.setup_experiment(0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    match inst.exit_initialization_mode() {
+        Ok(())
+        | Err(ImportError::Call {
+            status: Status::Warning,
+            ..
+        }) => {}
+        Err(e) => panic!("fmi2ExitInitializationMode: {e:?}"),
+    }
+    let mut t = 0.0;
+    let mut advance_to = |until: f64, t: &mut f64| {
+        while *t < until - 1e-9 {
+            inst.do_step(*t, STEP_S).unwrap();
+            *t += STEP_S;
+        }
+    };
+    let hour = 3600.0;
+    advance_to(hour, &mut t);
+    let memory_1h = resident_bytes();
+    let start = Instant::now();
+    advance_to(t + steps as f64 * STEP_S, &mut t);
+    let cost_1h = start.elapsed().as_secs_f64() / steps as f64;
+    advance_to(2.0 * hour, &mut t);
+    let start = Instant::now();
+    advance_to(t + steps as f64 * STEP_S, &mut t);
+    let cost_2h = start.elapsed().as_secs_f64() / steps as f64;
+    advance_to(24.0 * hour, &mut t);
+    let memory_24h = resident_bytes();
+    println!(
+        "default scenario over 24 h: {:.1} us/DoStep after 1 h, {:.1} after 2 h (ratio {:.3}); \
+         resident memory {:.1} MB after 1 h, {:.1} MB after 24 h",
+        1e6 * cost_1h,
+        1e6 * cost_2h,
+        cost_2h / cost_1h,
+        memory_1h / 1e6,
+        memory_24h / 1e6
+    );
+}
+
 /// Slope of the least-squares line through (i, y_i).
 fn slope(y: &[f64]) -> f64 {
     let n = y.len() as f64;
@@ -192,6 +249,9 @@ fn main() {
         values: vec![("wave.kind", Value::Integer(3))],
     };
     row(short.name, &measure(&fmu, &short, steps));
+    if std::env::var("FOILHULL_BENCH_LONG").is_ok() {
+        long_run(&fmu, steps);
+    }
     let (n0, c0) = per_component[0];
     let (n1, c1) = per_component[per_component.len() - 1];
     println!(
