@@ -1,5 +1,6 @@
-//! Cost of one 0.05 s step (five RK4 sub-steps of 0.01 s) of the default ship in the default
-//! sea (Bretschneider Hs 5 m, Tp 11 s, 200 components, head seas, 10.6 kn) with 0 to 4 foils:
+//! Cost of one 0.05 s step (the automatic RK4 step: one sub-step here) of the default ship in
+//! the default sea (Bretschneider Hs 5 m, Tp 11 s, 200 components, head seas, 10.6 kn) with 0
+//! to 4 foils:
 //! the seed's horizontal wing, the vertical wing-keel, and two more horizontal wings (aft and
 //! amidships), all with the default options (Wagner lag, stall, free surface, drag) and the
 //! active rule. Prints us per step, the real-time factor and the marginal cost per foil; run
