@@ -628,7 +628,7 @@ pub struct FarFieldDamping {
 impl FarFieldDamping {
     /// The damping of far-field wave amplitudes `h` (sway, heave, roll; y > 0 side) at
     /// `omega`; zero at infinite frequency.
-    pub(crate) fn of_waves(h: &[Complex64; 3], omega: f64, water: &Water) -> Self {
+    fn of_waves(h: &[Complex64; 3], omega: f64, water: &Water) -> Self {
         if !omega.is_finite() {
             return Self::default();
         }
@@ -645,7 +645,7 @@ impl FarFieldDamping {
 /// Coefficients per unit length from the radiation integrals f_ij = a_ij - i b_ij / w
 /// (a24, b24 the mean of the reciprocal pair) and the far-field amplitudes `h`; no damping
 /// at infinite frequency.
-pub(crate) fn section_coefficients(
+fn section_coefficients(
     radiation: &[[Complex64; 3]; 3],
     h: &[Complex64; 3],
     omega: f64,
@@ -693,6 +693,29 @@ pub struct CloseFitSolution {
     pub heave: Vec<Complex64>,
     /// Roll about the waterline centre point.
     pub roll: Vec<Complex64>,
+}
+
+impl CloseFitSolution {
+    /// The solution of the radiation forces f_ij, the far-field wave amplitudes and the
+    /// potentials (sway, heave, roll) at `omega`: its coefficients and far-field damping
+    /// follow from them (one section or a twin pair alike).
+    pub(crate) fn from_parts(
+        radiation: [[Complex64; 3]; 3],
+        wave_amplitudes: [Complex64; 3],
+        [sway, heave, roll]: [Vec<Complex64>; 3],
+        omega: f64,
+        water: &Water,
+    ) -> Self {
+        CloseFitSolution {
+            coefficients: section_coefficients(&radiation, &wave_amplitudes, omega),
+            far_field_damping: FarFieldDamping::of_waves(&wave_amplitudes, omega, water),
+            radiation,
+            wave_amplitudes,
+            sway,
+            heave,
+            roll,
+        }
+    }
 }
 
 /// Frequency-independent Rankine influences of the body panels (right half and mirror) at
@@ -1177,17 +1200,13 @@ impl CloseFitSolver {
             [zero, f(&heave, 1), zero],
             [f(&sway, 2), zero, f(&roll, 2)],
         ];
-        let far_field_damping = FarFieldDamping::of_waves(&wave_amplitudes, omega, &self.water);
-        let coefficients = section_coefficients(&radiation, &wave_amplitudes, omega);
-        CloseFitSolution {
-            coefficients,
+        CloseFitSolution::from_parts(
             radiation,
             wave_amplitudes,
-            far_field_damping,
-            sway,
-            heave,
-            roll,
-        }
+            [sway, heave, roll],
+            omega,
+            &self.water,
+        )
     }
 
     /// Potentials and coefficients at `omega` (rad/s), K = w^2/g (deep water).

@@ -88,8 +88,8 @@
 //! ```
 
 use crate::close_fit::{
-    check_twin_spacing, section_coefficients, twin_body_panels, CloseFitOptions, CloseFitSolution,
-    CloseFitSolver, FarFieldDamping, Panel, SectionContour,
+    check_twin_spacing, twin_body_panels, CloseFitOptions, CloseFitSolution, CloseFitSolver, Panel,
+    SectionContour,
 };
 use crate::error::{positive, Result};
 use crate::water::Water;
@@ -236,16 +236,12 @@ impl TwinSection {
         } else {
             [zero; 3]
         };
-        let far_field_damping = FarFieldDamping::of_waves(&wave_amplitudes, omega, &self.water);
-        let coefficients = section_coefficients(&radiation, &wave_amplitudes, omega);
-        CloseFitSolution {
-            coefficients,
+        CloseFitSolution::from_parts(
             radiation,
             wave_amplitudes,
-            far_field_damping,
-            sway,
-            heave,
-            roll,
-        }
+            [sway, heave, roll],
+            omega,
+            &self.water,
+        )
     }
 }
