@@ -93,7 +93,7 @@ pub struct Simulation {
     start: (f64, Vec<f64>),
     /// The wave probes of `wave.elevation` (midship) and `wave.probe[i]`, with the positions
     /// they were made for (the probes' positions are tunable).
-    probes: Vec<((f64, f64), WaveProbe)>,
+    probes: Vec<Option<((f64, f64), WaveProbe)>>,
 }
 
 impl Simulation {
@@ -112,16 +112,16 @@ impl Simulation {
     /// midship, i + 1 for `wave.probe[i + 1]`): its spatial factors are kept until it moves.
     pub fn wave_elevation(&mut self, slot: usize, (x, y): (f64, f64)) -> f64 {
         if self.probes.len() <= slot {
-            let waves = self.ship.waves();
-            self.probes.resize_with(slot + 1, || {
-                ((f64::NAN, f64::NAN), waves.probe(0.0, 0.0, 0.0))
-            });
+            self.probes.resize_with(slot + 1, || None);
         }
-        let (at, probe) = &mut self.probes[slot];
-        if at.0.to_bits() != x.to_bits() || at.1.to_bits() != y.to_bits() {
-            *probe = self.ship.waves().probe(x, y, 0.0);
-            *at = (x, y);
+        let entry = &mut self.probes[slot];
+        let moved =
+            |(px, py): (f64, f64)| px.to_bits() != x.to_bits() || py.to_bits() != y.to_bits();
+        if matches!(entry, Some((at, _)) if moved(*at)) {
+            *entry = None;
         }
+        let waves = self.ship.waves();
+        let (_, probe) = entry.get_or_insert_with(|| ((x, y), waves.probe(x, y, 0.0)));
         self.ship.probe_elevation(probe)
     }
 
