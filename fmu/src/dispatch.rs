@@ -137,6 +137,8 @@ fn foil_output(
         FoilOut::MeanWavePower => f.mean_wave_power_w,
         FoilOut::DissipatedPower => f.dissipated_power_w,
         FoilOut::MeanDissipatedPower => f.mean_dissipated_power_w,
+        FoilOut::InflowAngle => f.inflow_angle_rad,
+        FoilOut::NormalVelocity => f.reference_normal_velocity_m_s,
     })
 }
 

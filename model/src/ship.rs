@@ -51,11 +51,11 @@ use num_complex::Complex64;
 
 mod foils;
 mod surge;
-use foils::{CouplingContext, CouplingScratch, FoilCoupling, FoilKinematics, StageKinematics};
 pub use foils::{
-    CouplingResidual, FoilPitch, ForcedPitch, PitchActuator, PitchReference, ShipFoil,
-    ShipFoilOutput, ShipOutputs, SpringPitch, MAX_FOIL_PITCH_RAD,
+    inflow_angle, CouplingResidual, FoilPitch, ForcedPitch, PitchActuator, PitchReference,
+    ShipFoil, ShipFoilOutput, ShipOutputs, SpringPitch, MAX_FOIL_PITCH_RAD,
 };
+use foils::{CouplingContext, CouplingScratch, FoilCoupling, FoilKinematics, StageKinematics};
 pub use surge::{
     prolate_spheroid_k1, surge_added_mass_kg, AddedResistanceCurve, Surge, SurgeForces,
     SurgeOutputs,

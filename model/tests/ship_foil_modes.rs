@@ -678,3 +678,59 @@ fn bad_spring_and_command_foils_are_rejected_with_their_names() {
         assert!(e.contains(&format!("foil[1].{name}")), "{e}");
     }
 }
+
+#[test]
+fn inflow_angle_output_is_the_active_rules_angle_over_w_and_follows_the_reference_velocity() {
+    // The active rule (Hull reference, wave corrected) sets theta_rel = w phi: the inflow-angle
+    // output must be that phi, so theta_rel / w. A fixed foil in the same sea reports the same
+    // kind of angle from the same point, and its normal velocity is the pivot's heave velocity
+    // hd = zd - (x - xG) thetad (no roll in head seas).
+    let (def, model) = seed_ship();
+    let w = 0.5;
+    let wing = |pitch| {
+        ShipFoil::new(
+            Foil::naca0012(Planform::seed_horizontal(), FoilOptions::default()).unwrap(),
+            [15.0, 0.0, -3.6],
+            pitch,
+        )
+    };
+    let active = FoilPitch::Active {
+        w,
+        wave_corrected: true,
+        reference: PitchReference::Hull,
+    };
+    let sea = bretschneider(def, 5.0, 11.0, 180.0);
+    let opts = TimeDomainOptions::default();
+    let mut s = Ship::with_foils(def, model, sea.clone(), opts, vec![wing(active)]).unwrap();
+    let mut fixed = Ship::with_foils(
+        def,
+        model,
+        sea,
+        opts,
+        vec![wing(FoilPitch::Fixed { angle_rad: 0.0 })],
+    )
+    .unwrap();
+    let x_rel_g = 15.0 - def.hull.mass.xg_m;
+    let (mut largest_phi, mut worst_rule, mut worst_velocity) = (0.0f64, 0.0f64, 0.0f64);
+    while s.time_s() < 120.0 - 1e-9 {
+        s.advance(0.5).unwrap();
+        fixed.advance(0.5).unwrap();
+        let out = s.foil_outputs().unwrap()[0];
+        largest_phi = largest_phi.max(out.inflow_angle_rad.abs());
+        worst_rule = worst_rule.max((w * out.inflow_angle_rad - out.pitch_relative_rad).abs());
+        let f = fixed.foil_outputs().unwrap()[0];
+        let xd = &fixed.state()[4..8];
+        let hd = xd[1] - x_rel_g * xd[3];
+        worst_velocity = worst_velocity.max((f.reference_normal_velocity_m_s - hd).abs());
+    }
+    println!(
+        "largest |phi| {largest_phi:.3} rad; |w phi - theta_rel| <= {worst_rule:.1e} rad; \
+         |hd output - zd + (x - xG) thetad| <= {worst_velocity:.1e} m/s"
+    );
+    assert!(
+        largest_phi > 0.05,
+        "the sea must move the foil: {largest_phi}"
+    );
+    assert!(worst_rule < 1e-12, "{worst_rule}");
+    assert!(worst_velocity < 1e-12, "{worst_velocity}");
+}

@@ -203,6 +203,8 @@ pub enum FoilOut {
     MeanWavePower = 16,
     DissipatedPower = 17,
     MeanDissipatedPower = 18,
+    InflowAngle = 19,
+    NormalVelocity = 20,
 }
 
 /// Value-reference offset `k` of a foil slot's pitch command input.
@@ -215,8 +217,10 @@ pub const MAX_FOIL_PITCH_RAD: f64 = 0.5;
 /// Start value of `foil[i].springStiffness` (N m/rad).
 pub const DEFAULT_SPRING_STIFFNESS: f64 = 50_000.0;
 
+/// One FMU variable; `K` is what the FMU dispatches on (FoilHull's `Key`, or the
+/// controller's `ControllerKey`).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Variable {
+pub struct Variable<K = Key> {
     pub name: &'static str,
     pub value_reference: u32,
     pub var_type: VarType,
@@ -231,7 +235,7 @@ pub struct Variable {
     pub min: Option<f64>,
     pub max: Option<f64>,
     pub description: &'static str,
-    pub key: Key,
+    pub key: K,
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -744,6 +748,8 @@ fn foil_slot_variables(slot: usize) -> Vec<Variable> {
         o("meanWavePower", FoilOut::MeanWavePower, "W", Some("kW"), "running mean of wavePower since the start"),
         o("dissipatedPower", FoilOut::DissipatedPower, "W", Some("kW"), "power the water dissipates in the foil's drag and wake (actuationPower + shipPower + wavePower = thrust U + dissipatedPower in the mean)"),
         o("meanDissipatedPower", FoilOut::MeanDissipatedPower, "W", Some("kW"), "running mean of dissipatedPower since the start"),
+        o("inflowAngle", FoilOut::InflowAngle, "rad", DEG, "angle of the line of the relative inflow at the active rule's reference point (the pivot of a horizontal foil, midspan of a vertical one), the wave's orbital velocity included: atan((hd - v_w)/(U + u_s - u_w)), faded below 0.1 m/s of axial inflow; the angle pitchMode 1 with waveCorrected multiplies by w, in every pitch mode (an external controller's input)"),
+        o("normalVelocity", FoilOut::NormalVelocity, "m/s", None, "velocity of the active rule's reference point along the foil normal (up for a horizontal foil, to port for a vertical one), the ship's motion only"),
     ]);
     v
 }
@@ -915,13 +921,15 @@ mod tests {
         assert_eq!(vr_of("foil[1].pitchRate"), 1162);
         assert_eq!(vr_of("foil[4].meanWavePower"), 1466);
         assert_eq!(vr_of("foil[2].meanDissipatedPower"), 1268);
-        // Every slot has the same 29 parameters, one input and 19 outputs, within its block.
+        assert_eq!(vr_of("foil[1].inflowAngle"), 1169);
+        assert_eq!(vr_of("foil[3].normalVelocity"), 1370);
+        // Every slot has the same 29 parameters, one input and 21 outputs, within its block.
         for slot in 0..FOIL_SLOTS {
             let block = variables()
                 .iter()
                 .filter(|v| matches!(v.key, Key::FoilParameter(s, _) | Key::FoilPitchCommand(s) | Key::FoilOutput(s, _) if s == slot))
                 .collect::<Vec<_>>();
-            assert_eq!(block.len(), 29 + 1 + 19);
+            assert_eq!(block.len(), 29 + 1 + 21);
             let base = foil_value_reference(slot, 0);
             assert!(block
                 .iter()

@@ -487,10 +487,10 @@ fn model_structure_lists_exactly_the_outputs_and_initial_unknowns() {
     // of the propulsion, the resistance and the external force), addedResistanceOfMotions,
     // foils.totalThrust,
     // meanThrustShare, thrustWork, meanEffectivePower and speedGain, the 6 foil loads at G
-    // and 4 added masses, and 19 outputs per foil slot; 15 calculated parameters (volume,
+    // and 4 added masses, and 21 outputs per foil slot; 15 calculated parameters (volume,
     // mass, GM, GML, length, beam, draft, LCB, KB, KGused, three natural periods,
     // solver.stepUsed and surgeAddedMass).
-    let outputs_expected = 16 + 2 + 8 + 1 + 5 + 6 + 4 + 4 * 19;
+    let outputs_expected = 16 + 2 + 8 + 1 + 5 + 6 + 4 + 4 * 21;
     assert_eq!(expected_outputs.len(), outputs_expected);
     assert_eq!(expected_initial.len(), outputs_expected + 15);
     // Output dependencies may only name inputs (no states in CS), in increasing order.
@@ -540,6 +540,8 @@ fn model_structure_lists_exactly_the_outputs_and_initial_unknowns() {
                     ".shipPower",
                     ".wavePower",
                     ".dissipatedPower",
+                    ".inflowAngle",
+                    ".normalVelocity",
                 ]
                 .iter()
                 .any(|f| name.ends_with(f)));

@@ -236,6 +236,13 @@ pub struct ShipFoilOutput {
     /// Displacement of the root pivot along the foil normal (m: up for a horizontal foil, to
     /// port for a vertical one).
     pub pivot_normal_motion_m: f64,
+    /// Velocity of the active rule's reference point along the foil normal (m/s; the wave's
+    /// orbital velocity not included).
+    pub reference_normal_velocity_m_s: f64,
+    /// Angle of the line of the relative inflow at the reference point, the wave included
+    /// (rad): the phi that the active rule with `wave_corrected` multiplies by w, in every
+    /// pitch mode (an external controller's input).
+    pub inflow_angle_rad: f64,
     /// Water's moment on the foil about its pitch axis (N m, in the sense of theta).
     pub pivot_moment_nm: f64,
     /// Power the hull delivers to the foil through its pitch mechanism (W): -M_p
@@ -428,6 +435,10 @@ struct FoilEvaluation {
     pitch_relative_rate: f64,
     pitch_absolute: f64,
     pivot_motion: f64,
+    /// The reference point's velocity along the normal and its relative inflow (normal and
+    /// axial, the wave included), for the inflow-angle output.
+    reference_velocity: f64,
+    reference_inflow: (f64, f64),
     generalized: [f64; 4],
     yaw_moment: f64,
     actuation_power: f64,
@@ -493,6 +504,19 @@ fn inflow_line_angle(i: &ReferenceInflow) -> (f64, f64) {
     let fade = a2 / (a2 + e2);
     let fade_rate = 2.0 * a * i.axial_rate * e2 / ((a2 + e2) * (a2 + e2));
     (line * fade, line_rate * fade + line * fade_rate)
+}
+
+/// The active rule's angle phi of a relative inflow (m/s: normal, axial from ahead), faded
+/// out below `RULE_AXIAL_SPEED_SCALE_M_S` of axial inflow (`inflow_line_angle` without its
+/// rate): what an external controller applies the rule to.
+pub fn inflow_angle((normal, axial): (f64, f64)) -> f64 {
+    inflow_line_angle(&ReferenceInflow {
+        normal,
+        normal_rate: 0.0,
+        axial,
+        axial_rate: 0.0,
+    })
+    .0
 }
 
 /// What drives a prescribed pitch at one instant: the time (forced pitch) and the command
@@ -860,6 +884,8 @@ impl FoilCoupling {
                     pitch_absolute_rad: e.pitch_absolute,
                     pitch_relative_rate_rad_s: e.pitch_relative_rate,
                     pivot_normal_motion_m: e.pivot_motion,
+                    reference_normal_velocity_m_s: e.reference_velocity,
+                    inflow_angle_rad: inflow_angle(e.reference_inflow),
                     pivot_moment_nm: e.output.pivot_moment_nm,
                     actuation_power_w: e.actuation_power,
                     ship_power_w: e.ship_power,
@@ -1347,6 +1373,9 @@ impl AttachedFoil {
         evaluation.pitch_relative_rate = pitch.relative_rate;
         evaluation.pitch_absolute = pitch.relative - ship_pitch;
         evaluation.pivot_motion = h;
+        let reference = self.reference_inflow(u, (xd, xdd), waves, true);
+        evaluation.reference_velocity = reference.normal + waves.reference_normal_velocity;
+        evaluation.reference_inflow = (reference.normal, reference.axial);
         evaluation.generalized = generalized;
         evaluation.yaw_moment = yaw_moment;
         evaluation.actuation_power = -joint_moment * pitch.relative_rate;
