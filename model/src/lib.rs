@@ -21,7 +21,10 @@
 //! any speed >= 0; `ship::ShipMotion`: the forced-motion rig, harmonic or host-sampled motion
 //! with the foils' loads at G; `Ship::free_running`: the surge degree of freedom, free running
 //! on a propulsion thrust or on the foils alone) and `foil_linear` (the core seed's linearised wing terms, eqs.
-//! 14-35, in the frequency domain), `added_resistance` (mean added resistance in head waves
+//! 14-35, in the frequency domain), `foil_control` (the pitch laws of an external foil
+//! controller, the FoilController FMU: the active rule with an angle-of-attack limit, Naito &
+//! Isshiki's intermittent stall-avoiding control, PD roll control by an antisymmetric pair of
+//! bow wings), `added_resistance` (mean added resistance in head waves
 //! from the ship's own motions: Gerritsma-Beukelman radiated energy plus the Faltinsen
 //! short-wave reflection; regular and irregular seas; from the RAOs, or from the time-domain
 //! motions as the ship runs, `RunningAddedResistance`) and `resistance` (calm-water resistance
@@ -42,6 +45,7 @@ pub mod close_fit;
 pub mod dof;
 pub mod error;
 pub mod foil;
+pub mod foil_control;
 pub mod foil_linear;
 pub mod free_surface;
 pub mod frequency_domain;
