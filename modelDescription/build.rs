@@ -1,7 +1,7 @@
-//! Source fingerprint for the GUID: a 128-bit FNV-1a hash of every `.rs` file under
-//! `model/src`, `fmu/src` and `modelDescription/src` (path relative to the workspace root and
-//! contents, in sorted order), so that any change of the physics, the C boundary or the table
-//! gives the FMU a new GUID (fmi-notes.md pitfall 16: libcosim caches unpacked FMUs by GUID).
+//! Source fingerprint for the GUIDs: a 128-bit FNV-1a hash of every `.rs` file under
+//! `model/src`, `fmu/src`, `fmu/fmi2/src`, `fmu/controller/src` and `modelDescription/src`
+//! (path relative to the workspace root and contents, in sorted order), so that any change of
+//! the physics, a C boundary or a table gives both FMUs new GUIDs (fmi-notes.md pitfall 16: libcosim caches unpacked FMUs by GUID).
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -36,7 +36,13 @@ fn main() {
         .map(Path::to_path_buf)
         .unwrap_or_else(|| manifest_dir.clone());
     let mut files = Vec::new();
-    for crate_dir in ["model", "fmu", "modelDescription"] {
+    for crate_dir in [
+        "model",
+        "fmu",
+        "fmu/fmi2",
+        "fmu/controller",
+        "modelDescription",
+    ] {
         let src = workspace.join(crate_dir).join("src");
         println!("cargo:rerun-if-changed={}", src.display());
         rust_files(&src, &mut files);

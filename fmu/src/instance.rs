@@ -15,10 +15,10 @@
 //! debug logging is on and their category is enabled.
 
 use crate::simulation::{self, Built, Simulation};
-use crate::{fmi2ComponentEnvironment, fmi2Status, Logger};
+use foilhull_fmi2::{fmi2ComponentEnvironment, Log, Logger};
 use foilhull_model::ship::SurgeForces;
 use foilhull_model_description::{
-    key_index, variables, Causality, Key, Start, Variability, FOIL_SLOTS, LOG_CATEGORIES,
+    key_index, variables, Causality, Key, Start, Variability, FOIL_SLOTS,
 };
 use std::ffi::CString;
 use std::path::PathBuf;
@@ -141,69 +141,7 @@ fn same_value(a: Option<&Value>, b: Option<&Value>) -> bool {
     }
 }
 
-/// The FMI 2.0 Co-Simulation states.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Phase {
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    StepCanceled,
-    Terminated,
-    Error,
-    Fatal,
-}
-
-impl Phase {
-    pub fn code(self) -> u8 {
-        self as u8
-    }
-
-    pub fn from_code(code: u8) -> Option<Self> {
-        use Phase::*;
-        [
-            Instantiated,
-            InitializationMode,
-            StepComplete,
-            StepFailed,
-            StepCanceled,
-            Terminated,
-            Error,
-            Fatal,
-        ]
-        .into_iter()
-        .find(|p| p.code() == code)
-    }
-}
-
-/// Status of a call, converted to fmi2Status at the boundary.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Status {
-    Ok = 0,
-    Warning = 1,
-    Discard = 2,
-    Error = 3,
-    Fatal = 4,
-}
-
-impl Status {
-    pub fn code(self) -> fmi2Status {
-        self as fmi2Status
-    }
-}
-
-// The log categories (name, description) come from the model description's single list;
-// the `Category` discriminants index into it.
-const _: () = assert!(LOG_CATEGORIES.len() == 6);
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Category {
-    Error = 1,
-    Warning = 2,
-    StatusDiscard = 3,
-    StatusError = 4,
-    Events = 5,
-}
+pub use foilhull_fmi2::{Category, Phase, Status};
 
 /// The experiment of fmi2SetupExperiment.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -252,27 +190,13 @@ impl Core {
     }
 }
 
-/// The importer's logger and environment. The environment pointer is never dereferenced, only
-/// passed back to the logger.
-struct Callbacks {
-    logger: Logger,
-    environment: fmi2ComponentEnvironment,
-}
-
-// SAFETY: the FMU never dereferences the environment; the standard lets an importer call an
-// instance from any thread (one call at a time), and the callbacks go with the instance.
-unsafe impl Send for Callbacks {}
-
 /// Marks a live instance (checked on every call to catch foreign pointers).
 pub const INSTANCE_MAGIC: u64 = 0x466f_696c_4875_6c6c; // "FoilHull"
 
 pub struct Instance {
     magic: u64,
     name: String,
-    name_c: CString,
-    callbacks: Callbacks,
-    logging_on: bool,
-    categories: [bool; 6],
+    log: Log,
     pub core: Core,
     /// The last build, reused when the parameters have not changed (Reset, FMU states).
     cache: Option<Arc<Built>>,
@@ -282,10 +206,6 @@ pub struct Instance {
     resources: Result<Option<PathBuf>, String>,
     /// Strings handed out by fmi2GetString, valid until the next call that returns strings.
     pub strings: Vec<CString>,
-}
-
-fn c_string_lossy(s: &str) -> CString {
-    CString::new(s.replace('\0', "?")).unwrap_or_default()
 }
 
 impl Instance {
@@ -308,13 +228,7 @@ impl Instance {
         Self {
             magic: INSTANCE_MAGIC,
             name: name.to_string(),
-            name_c: c_string_lossy(name),
-            callbacks: Callbacks {
-                logger,
-                environment,
-            },
-            logging_on,
-            categories: [true; 6],
+            log: Log::new(name, logger, environment, logging_on),
             core: Core::fresh(),
             cache: None,
             hydrodynamics: None,
@@ -342,23 +256,9 @@ impl Instance {
 
     // --- logging ------------------------------------------------------------------------
 
-    /// Sends `message` (plain text; % is escaped here) to the importer's logger.
+    /// Sends `message` to the importer's logger (`Log::log`).
     pub fn log(&self, status: Status, category: Category, message: &str) {
-        // What the caller must hear about is logged whatever the debug-logging settings: a
-        // status above Ok means nothing without its reason.
-        let always = status != Status::Ok;
-        let enabled = self.logging_on && self.categories[category as usize];
-        if !(always || enabled) {
-            return;
-        }
-        send_log(
-            self.callbacks.logger,
-            self.callbacks.environment,
-            &self.name_c,
-            status,
-            LOG_CATEGORIES[category as usize].0,
-            message,
-        );
+        self.log.log(status, category, message);
     }
 
     /// Logs an error of `function` and returns Error; the state does not change.
@@ -394,41 +294,10 @@ impl Instance {
 
     /// fmi2SetDebugLogging.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
-        if categories.is_empty() {
-            self.logging_on = on;
-            self.categories = [true; 6];
-            return Status::Ok;
+        match self.log.set_debug_logging(on, categories) {
+            Ok(()) => Status::Ok,
+            Err(e) => self.reject("fmi2SetDebugLogging", &e),
         }
-        let mut indices = Vec::new();
-        for c in categories {
-            match LOG_CATEGORIES.iter().position(|(k, _)| k == c) {
-                Some(i) => indices.push(i),
-                None => {
-                    return self.reject(
-                        "fmi2SetDebugLogging",
-                        &format!(
-                            "unknown log category \"{c}\" (known: {:?})",
-                            LOG_CATEGORIES.iter().map(|(k, _)| *k).collect::<Vec<_>>()
-                        ),
-                    )
-                }
-            }
-        }
-        if on {
-            if !self.logging_on {
-                // Logging switched on for these categories only.
-                self.categories = [false; 6];
-            }
-            self.logging_on = true;
-        }
-        for i in indices {
-            if i == 0 {
-                self.categories = [on; 6];
-            } else {
-                self.categories[i] = on;
-            }
-        }
-        Status::Ok
     }
 
     // --- the simulation -----------------------------------------------------------------
@@ -526,30 +395,5 @@ impl Instance {
     pub fn reset(&mut self) {
         self.core = Core::fresh();
         self.strings.clear();
-    }
-}
-
-/// Calls the logger with `message` escaped for printf. `environment` is only passed on.
-#[allow(clippy::not_unsafe_ptr_arg_deref)]
-pub fn send_log(
-    logger: Logger,
-    environment: fmi2ComponentEnvironment,
-    instance_name: &CString,
-    status: Status,
-    category: &str,
-    message: &str,
-) {
-    let category = c_string_lossy(category);
-    let message = c_string_lossy(&message.replace('%', "%%"));
-    // SAFETY: the logger is the importer's callback; every string is NUL-terminated and
-    // lives until the call returns.
-    unsafe {
-        logger(
-            environment,
-            instance_name.as_ptr(),
-            status.code(),
-            category.as_ptr(),
-            message.as_ptr(),
-        );
     }
 }

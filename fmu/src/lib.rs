@@ -17,68 +17,16 @@ pub mod instance;
 pub mod simulation;
 pub mod state;
 
-use instance::{Category, Instance, Phase, Status, Value};
-use libc::{c_char, c_int, c_uint, c_void, size_t};
+use instance::{Instance, Value};
+use libc::{c_char, size_t};
 use state::Snapshot;
 use std::ffi::{CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use foilhull_model_description::VarType;
 
-pub type fmi2Component = *mut c_void;
-pub type fmi2ComponentEnvironment = *mut c_void;
-pub type fmi2FMUstate = *mut c_void;
-pub type fmi2ValueReference = c_uint;
-pub type fmi2Real = f64;
-pub type fmi2Integer = c_int;
-pub type fmi2Boolean = c_int;
-pub type fmi2Char = c_char;
-pub type fmi2String = *const fmi2Char;
-pub type fmi2Byte = c_char;
-pub type fmi2Status = c_int;
-pub type fmi2Type = c_int;
-pub type fmi2StatusKind = c_int;
-
-pub const fmi2True: fmi2Boolean = 1;
-pub const fmi2False: fmi2Boolean = 0;
-
-pub const fmi2OK: fmi2Status = 0;
-pub const fmi2Warning: fmi2Status = 1;
-pub const fmi2Discard: fmi2Status = 2;
-pub const fmi2Error: fmi2Status = 3;
-pub const fmi2Fatal: fmi2Status = 4;
-pub const fmi2Pending: fmi2Status = 5;
-
-pub const fmi2ModelExchange: fmi2Type = 0;
-pub const fmi2CoSimulation: fmi2Type = 1;
-
-pub const fmi2DoStepStatus: fmi2StatusKind = 0;
-pub const fmi2PendingStatus: fmi2StatusKind = 1;
-pub const fmi2LastSuccessfulTime: fmi2StatusKind = 2;
-pub const fmi2Terminated: fmi2StatusKind = 3;
-
-/// The importer's logger: `message` is a printf format (variadic arguments follow).
-pub type Logger = unsafe extern "C" fn(
-    fmi2ComponentEnvironment,
-    fmi2String,
-    fmi2Status,
-    fmi2String,
-    fmi2String,
-    ...
-);
-pub type AllocateMemory = unsafe extern "C" fn(size_t, size_t) -> *mut c_void;
-pub type FreeMemory = unsafe extern "C" fn(*mut c_void);
-pub type StepFinished = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2Status);
-
-#[repr(C)]
-#[derive(Clone, Copy)]
-pub struct fmi2CallbackFunctions {
-    pub logger: Option<Logger>,
-    pub allocateMemory: Option<AllocateMemory>,
-    pub freeMemory: Option<FreeMemory>,
-    pub stepFinished: Option<StepFinished>,
-    pub componentEnvironment: fmi2ComponentEnvironment,
-}
+pub use foilhull_fmi2::types::*;
+use foilhull_fmi2::{send_log, string_arg, Category, Phase, Status};
 
 /// The GUID this binary accepts in fmi2Instantiate (that of its modelDescription.xml).
 pub fn guid() -> String {
@@ -166,16 +114,6 @@ fn with_instance(c: fmi2Component, f: impl FnOnce(&mut Instance) -> Status) -> f
             }
             fmi2Fatal
         }
-    }
-}
-
-/// A C string argument copied into Rust (None for NULL).
-unsafe fn string_arg(s: fmi2String) -> Option<String> {
-    if s.is_null() {
-        None
-    } else {
-        // SAFETY: a non-NULL fmi2String is NUL-terminated (FMI 2.0).
-        Some(unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned())
     }
 }
 
@@ -325,7 +263,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let name = unsafe { string_arg(instanceName) }.unwrap_or_default();
         let complain = |message: &str| {
             let shown = if name.is_empty() { "FoilHull" } else { &name };
-            instance::send_log(
+            send_log(
                 logger,
                 env,
                 &CString::new(shown.replace('\0', "?")).unwrap_or_default(),

@@ -1,5 +1,6 @@
-//! Writes modelDescription.xml, FoilHull_OspModelDescription.xml and index.html into the
-//! directory given as the first argument (default: the current directory).
+//! Writes modelDescription.xml, FoilHull_OspModelDescription.xml, index.html, the controller's
+//! FoilController_modelDescription.xml and OspSystemStructure.xml into the directory given as
+//! the first argument (default: the current directory).
 
 use std::path::PathBuf;
 
@@ -18,6 +19,18 @@ fn main() -> std::io::Result<()> {
         dir.join("index.html"),
         foilhull_model_description::documentation_html(),
     )?;
+    std::fs::write(
+        dir.join("FoilController_modelDescription.xml"),
+        foilhull_model_description::controller_model_description_xml(),
+    )?;
+    std::fs::write(
+        dir.join("OspSystemStructure.xml"),
+        foilhull_model_description::osp_system_structure_xml(),
+    )?;
     println!("GUID {}", foilhull_model_description::guid());
+    println!(
+        "FoilController GUID {}",
+        foilhull_model_description::controller_guid()
+    );
     Ok(())
 }

@@ -1,8 +1,9 @@
 //! The FMU's GUID: a 128-bit FNV-1a hash (Fowler-Noll-Vo, 128-bit parameters from the FNV
 //! reference) of the modelDescription.xml without its `guid` attribute followed by the
-//! source fingerprint that `build.rs` computes over `model/src`, `fmu/src` and
-//! `modelDescription/src`. Any change of the description or of the code behind it gives a new
-//! GUID (libcosim caches unpacked FMUs by GUID, fmi-notes.md pitfall 16). FNV-1a is not
+//! source fingerprint that `build.rs` computes over `model/src`, `fmu/src` (the two C
+//! boundaries and their shared `fmu/fmi2`) and `modelDescription/src`. Any change of the
+//! description or of the code behind it gives a new GUID (FoilController's from its own
+//! description, `controller_guid`) (libcosim caches unpacked FMUs by GUID, fmi-notes.md pitfall 16). FNV-1a is not
 //! cryptographic; it only has to tell versions apart, and it needs no extra crate.
 //!
 //! Formatted as an RFC 4122 UUID of version 8 (custom) and variant 10: `{8-4-4-4-12}` hex.

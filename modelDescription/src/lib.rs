@@ -10,16 +10,31 @@
 //! - [`guid`] gives `{8-4-4-4-12}`, a hash of the description and of the model/fmu sources.
 //! - [`documentation_html`] gives `documentation/index.html`.
 //! - [`osp_model_description_xml`] gives `FoilHull_OspModelDescription.xml` (OSP-IS 1.0).
+//! - [`controller_variables`] and [`controller_model_description_xml`]: the same for the
+//!   second FMU, `FoilController.fmu` (the foils' pitch controller).
+//! - [`osp_system_structure_xml`] gives `OspSystemStructure.xml`, the OSP system that closes
+//!   the loop between the two.
 
+mod controller;
 mod guid;
 mod html;
 mod osp;
+mod system;
 pub mod table;
 mod xml;
 
+pub use controller::{
+    controller_guid, controller_key_index, controller_model_description_xml, controller_variable,
+    controller_variables, ControllerKey, WingIn, WingOut, CONTROLLER_IDENTIFIER,
+    CONTROLLER_STEP_SIZE_S, CONTROLLER_WINGS,
+};
 pub use guid::{fnv1a_128, fnv1a_128_of, guid, guid_of, uuid_text, SOURCE_FINGERPRINT};
 pub use html::documentation_html;
 pub use osp::{osp_model_description_xml, OSP_NAMESPACE};
+pub use system::{
+    osp_system_structure_xml, system_connections, CONTROLLER_INSTANCE, OSP_SYSTEM_NAMESPACE,
+    SHIP_INSTANCE,
+};
 pub use table::{
     foil_value_reference, key_index, unit_definition, units, variable, variable_index, variables,
     BaseUnitExponents, Causality, DisplayUnit, FoilOut, FoilParam, Initial, Key, Start,

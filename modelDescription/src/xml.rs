@@ -344,7 +344,7 @@ fn unit_xml(u: &UnitDefinition) -> Unit {
     }
 }
 
-fn typed(v: &Variable) -> Typed {
+fn typed<K>(v: &Variable<K>) -> Typed {
     let start = v.start.as_ref().map(start_text);
     match v.var_type {
         VarType::Real => Typed::Real(RealAttributes {
@@ -364,7 +364,7 @@ fn typed(v: &Variable) -> Typed {
     }
 }
 
-fn scalar_variable(v: &Variable) -> ScalarVariable {
+fn scalar_variable<K>(v: &Variable<K>) -> ScalarVariable {
     ScalarVariable {
         name: v.name,
         value_reference: v.value_reference,
@@ -377,20 +377,19 @@ fn scalar_variable(v: &Variable) -> ScalarVariable {
 }
 
 /// 1-based ModelVariables indices of the variables that pass `keep`.
-fn indices(keep: impl Fn(&Variable) -> bool) -> Vec<usize> {
-    variables()
-        .iter()
+fn indices<K>(all: &[Variable<K>], keep: impl Fn(&Variable<K>) -> bool) -> Vec<usize> {
+    all.iter()
         .enumerate()
         .filter(|(_, v)| keep(v))
         .map(|(i, _)| i + 1)
         .collect()
 }
 
-fn is_output(v: &Variable) -> bool {
+fn is_output<K>(v: &Variable<K>) -> bool {
     v.causality == Causality::Output
 }
 
-fn is_input(v: &Variable) -> bool {
+fn is_input<K>(v: &Variable<K>) -> bool {
     v.causality == Causality::Input
 }
 
@@ -425,7 +424,7 @@ fn has_direct_feedthrough(v: &Variable) -> bool {
     }
 }
 
-fn is_initial_unknown(v: &Variable) -> bool {
+fn is_initial_unknown<K>(v: &Variable<K>) -> bool {
     let calculated_or_approx = matches!(v.initial, Some(Initial::Calculated | Initial::Approx));
     (is_output(v) && calculated_or_approx) || v.causality == Causality::CalculatedParameter
 }
@@ -438,25 +437,59 @@ fn index_list(indices: &[usize]) -> String {
         .join(" ")
 }
 
-fn model_structure() -> ModelStructure {
-    // Every input may feed through: the external force and moments act on the accelerations
-    // at once, and a commanded foil's pitch rate (so its forces and, through the coupling,
-    // the ship's accelerations and every foil's added-mass force) follows its command.
-    let inputs = index_list(&indices(is_input));
-    let outputs = variables()
+/// What tells one of FoilHull's FMUs from the other in its description.
+pub(crate) struct FmuSpec<K: 'static> {
+    pub identifier: &'static str,
+    pub description: &'static str,
+    pub variables: &'static [Variable<K>],
+    pub units: Vec<&'static UnitDefinition>,
+    /// Whether an output feeds through from the inputs (its ModelStructure dependencies).
+    pub feedthrough: fn(&Variable<K>) -> bool,
+    pub can_get_and_set_fmu_state: bool,
+    /// DefaultExperiment: start, stop, step (s).
+    pub default_experiment: [f64; 3],
+}
+
+/// FoilHull's own description.
+pub(crate) fn foilhull_spec() -> FmuSpec<crate::table::Key> {
+    FmuSpec {
+        identifier: MODEL_IDENTIFIER,
+        description: "Ship with flapping hydrofoils in waves: coupled sway-roll and heave-pitch \
+                      seakeeping at forward speed (Cummins equations, strip theory or a WAMIT \
+                      database), regular and irregular seas",
+        variables: variables(),
+        units: units().iter().collect(),
+        feedthrough: has_direct_feedthrough,
+        can_get_and_set_fmu_state: true,
+        default_experiment: [
+            DEFAULT_START_TIME_S,
+            DEFAULT_STOP_TIME_S,
+            DEFAULT_STEP_SIZE_S,
+        ],
+    }
+}
+
+fn model_structure<K>(spec: &FmuSpec<K>) -> ModelStructure {
+    // An output that feeds through depends on every input (for FoilHull: the external force
+    // and moments act on the accelerations at once, and a commanded foil's pitch rate, so its
+    // forces and, through the coupling, the ship's accelerations and every foil's added-mass
+    // force, follows its command).
+    let all = spec.variables;
+    let inputs = index_list(&indices(all, is_input));
+    let outputs = all
         .iter()
         .enumerate()
         .filter(|(_, v)| is_output(v))
         .map(|(i, v)| Unknown {
             index: i + 1,
-            dependencies: Some(if has_direct_feedthrough(v) {
+            dependencies: Some(if (spec.feedthrough)(v) {
                 inputs.clone()
             } else {
                 String::new()
             }),
         })
         .collect();
-    let initial_unknowns = indices(is_initial_unknown)
+    let initial_unknowns = indices(all, is_initial_unknown)
         .into_iter()
         .map(|index| Unknown {
             index,
@@ -471,29 +504,28 @@ fn model_structure() -> ModelStructure {
     }
 }
 
-fn description(guid: Option<String>) -> FmiModelDescription {
+fn description<K>(spec: &FmuSpec<K>, guid: Option<String>) -> FmiModelDescription {
+    let [start, stop, step] = spec.default_experiment;
     FmiModelDescription {
         fmi_version: "2.0",
-        model_name: MODEL_IDENTIFIER,
+        model_name: spec.identifier,
         guid,
-        description: "Ship with flapping hydrofoils in waves: coupled sway-roll and heave-pitch \
-                      seakeeping at forward speed (Cummins equations, strip theory or a WAMIT \
-                      database), regular and irregular seas",
+        description: spec.description,
         generation_tool: format!("foilhull-model-description {}", env!("CARGO_PKG_VERSION")),
         version: env!("CARGO_PKG_VERSION"),
         variable_naming_convention: "structured",
         number_of_event_indicators: 0,
         co_simulation: CoSimulation {
-            model_identifier: MODEL_IDENTIFIER,
+            model_identifier: spec.identifier,
             needs_execution_tool: false,
             can_handle_variable_communication_step_size: true,
             can_be_instantiated_only_once_per_process: false,
             can_not_use_memory_management_functions: true,
-            can_get_and_set_fmu_state: true,
-            can_serialize_fmu_state: true,
+            can_get_and_set_fmu_state: spec.can_get_and_set_fmu_state,
+            can_serialize_fmu_state: spec.can_get_and_set_fmu_state,
         },
         unit_definitions: UnitDefinitions {
-            units: units().iter().map(unit_xml).collect(),
+            units: spec.units.iter().map(|u| unit_xml(u)).collect(),
         },
         log_categories: LogCategories {
             categories: LOG_CATEGORIES
@@ -502,14 +534,14 @@ fn description(guid: Option<String>) -> FmiModelDescription {
                 .collect(),
         },
         default_experiment: DefaultExperiment {
-            start_time: real_text(DEFAULT_START_TIME_S),
-            stop_time: real_text(DEFAULT_STOP_TIME_S),
-            step_size: real_text(DEFAULT_STEP_SIZE_S),
+            start_time: real_text(start),
+            stop_time: real_text(stop),
+            step_size: real_text(step),
         },
         model_variables: ModelVariables {
-            variables: variables().iter().map(scalar_variable).collect(),
+            variables: spec.variables.iter().map(scalar_variable).collect(),
         },
-        model_structure: model_structure(),
+        model_structure: model_structure(spec),
     }
 }
 
@@ -526,12 +558,22 @@ pub(crate) fn to_xml_document<T: Serialize>(root: &T) -> String {
     format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
 }
 
-/// The description without its `guid` attribute: the GUID's input.
+/// A description without its `guid` attribute: the GUID's input.
+pub(crate) fn description_xml_without_guid<K>(spec: &FmuSpec<K>) -> String {
+    to_xml_document(&description(spec, None))
+}
+
+/// A complete `modelDescription.xml` with its GUID.
+pub(crate) fn description_xml<K>(spec: &FmuSpec<K>, guid: String) -> String {
+    to_xml_document(&description(spec, Some(guid)))
+}
+
+/// FoilHull's description without its `guid` attribute.
 pub(crate) fn model_description_xml_without_guid() -> String {
-    to_xml_document(&description(None))
+    description_xml_without_guid(&foilhull_spec())
 }
 
 /// The complete `modelDescription.xml`.
 pub fn model_description_xml() -> String {
-    to_xml_document(&description(Some(crate::guid())))
+    description_xml(&foilhull_spec(), crate::guid())
 }

@@ -75,17 +75,26 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
 }
 
 #[test]
-fn source_fingerprint_covers_the_current_model_fmu_and_description_sources() {
+fn source_fingerprint_covers_the_current_model_fmu_controller_and_description_sources() {
     let workspace = Path::new(env!("CARGO_MANIFEST_DIR"))
         .parent()
         .unwrap()
         .to_path_buf();
     let mut files = Vec::new();
-    for c in ["model", "fmu", "modelDescription"] {
+    for c in [
+        "model",
+        "fmu",
+        "fmu/fmi2",
+        "fmu/controller",
+        "modelDescription",
+    ] {
         rust_files(&workspace.join(c).join("src"), &mut files);
     }
     files.sort();
     assert!(files.iter().any(|f| f.ends_with("model/src/ship.rs")));
+    assert!(files
+        .iter()
+        .any(|f| f.ends_with("fmu/controller/src/lib.rs")));
     assert!(files
         .iter()
         .any(|f| f.ends_with("modelDescription/src/table.rs")));

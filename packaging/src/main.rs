@@ -1,8 +1,9 @@
 //! `cargo run --release -p packaging`: builds the FMU's cdylib, assembles
 //! `target/fmu/FoilHull.fmu` (modelDescription.xml, binaries/linux64/FoilHull.so,
 //! resources/, documentation/index.html) and `target/fmu/FoilHull_OspModelDescription.xml`,
-//! then runs the default scenario through the packaged binary (unzipped into a temporary
-//! directory and loaded with the foilhull-tests importer, exactly as the Rust tests do),
+//! and the controller `target/fmu/FoilController.fmu` with `OspSystemStructure.xml` (the OSP
+//! system of the two), then runs the default scenario through the packaged binary (unzipped
+//! into a temporary directory and loaded with the foilhull-tests importer, as the Rust tests),
 //! prints a summary and writes `target/fmu/default_scenario.csv` and `default_scenario.svg`.
 
 mod plot;
@@ -33,7 +34,7 @@ fn main() -> ExitCode {
 
 fn run() -> Result<(), String> {
     let target = paths::target_dir();
-    let so = build_cdylib(&target)?;
+    let so = build_cdylib(&target, "foilhull-fmu", "libfoilhull_fmu.so")?;
     let out_dir = paths::fmu_dir();
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let fmu_path = paths::packaged_fmu();
@@ -44,6 +45,7 @@ fn run() -> Result<(), String> {
         .map_err(|e| format!("{}: {e}", osp.display()))?;
     println!("wrote {}", fmu_path.display());
     println!("wrote {}", osp.display());
+    package_controller(&target, &out_dir)?;
 
     let fmu = Fmu::load(&fmu_path).map_err(|e| format!("loading the packaged FMU: {e}"))?;
     let trajectory = scenario::run(&fmu, DURATION_S, STEP_S, true, |_| Ok(()))
@@ -141,27 +143,45 @@ fn rao_chart() -> Result<String, String> {
 
 /// Runs `cargo build --release -p foilhull-fmu` into the same target directory and returns
 /// the cdylib's path.
-fn build_cdylib(target: &Path) -> Result<PathBuf, String> {
+/// Builds a cdylib crate of the workspace in release mode: the path of its shared library.
+fn build_cdylib(target: &Path, package: &str, library: &str) -> Result<PathBuf, String> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let status = Command::new(&cargo)
-        .args(["build", "--release", "-p", "foilhull-fmu"])
+        .args(["build", "--release", "-p", package])
         .current_dir(paths::workspace_root())
         .env("CARGO_TARGET_DIR", target)
         .status()
         .map_err(|e| format!("running {cargo:?} build: {e}"))?;
     if !status.success() {
         return Err(format!(
-            "cargo build --release -p foilhull-fmu failed: {status}"
+            "cargo build --release -p {package} failed: {status}"
         ));
     }
-    let so = target.join("release").join("libfoilhull_fmu.so");
+    let so = target.join("release").join(library);
     if !so.is_file() {
         return Err(format!(
-            "{} not found: foilhull-fmu must build a cdylib",
+            "{} not found: {package} must build a cdylib",
             so.display()
         ));
     }
     Ok(so)
+}
+
+/// `FoilController.fmu` and the OSP system that connects it to FoilHull, next to FoilHull.fmu.
+fn package_controller(target: &Path, out_dir: &Path) -> Result<(), String> {
+    let so = build_cdylib(
+        target,
+        "foilhull-controller-fmu",
+        "libfoilhull_controller_fmu.so",
+    )?;
+    let fmu_path = out_dir.join(format!("{}.fmu", md::CONTROLLER_IDENTIFIER));
+    zipfmu::write_controller_fmu(&fmu_path, &so)?;
+    let system = out_dir.join("OspSystemStructure.xml");
+    std::fs::write(&system, md::osp_system_structure_xml())
+        .map_err(|e| format!("{}: {e}", system.display()))?;
+    println!("wrote {}", fmu_path.display());
+    println!("wrote {}", system.display());
+    Ok(())
 }
 
 fn start_real(md: &ModelDescription, name: &str) -> Option<f64> {

@@ -83,3 +83,31 @@ pub fn write_fmu(fmu_path: &Path, so: &Path, database: &Path) -> Result<(), Stri
     zip.finish().map_err(zip_err)?;
     std::fs::rename(&partial, fmu_path).map_err(|e| format!("{}: {e}", fmu_path.display()))
 }
+
+/// Assembles `FoilController.fmu` (modelDescription.xml, binaries/linux64/FoilController.so).
+pub fn write_controller_fmu(fmu_path: &Path, so: &Path) -> Result<(), String> {
+    let partial = fmu_path.with_extension("fmu.partial");
+    let file =
+        std::fs::File::create(&partial).map_err(|e| format!("{}: {e}", partial.display()))?;
+    let mut zip = ZipWriter::new(file);
+    let text = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .unix_permissions(0o644);
+    let binary = text.unix_permissions(0o755);
+    let library = std::fs::read(so).map_err(|e| format!("{}: {e}", so.display()))?;
+    let description = md::controller_model_description_xml();
+    let entries: [(String, &[u8], SimpleFileOptions); 2] = [
+        ("modelDescription.xml".into(), description.as_bytes(), text),
+        (
+            format!("binaries/linux64/{}.so", md::CONTROLLER_IDENTIFIER),
+            &library,
+            binary,
+        ),
+    ];
+    for (name, bytes, opts) in entries {
+        zip.start_file(name, opts).map_err(zip_err)?;
+        zip.write_all(bytes).map_err(zip_err)?;
+    }
+    zip.finish().map_err(zip_err)?;
+    std::fs::rename(&partial, fmu_path).map_err(|e| format!("{}: {e}", fmu_path.display()))
+}

@@ -1,5 +1,6 @@
 """Shared fixtures of the Python cross-tool tests: the packaged FMU (FOILHULL_FMU, set by
-tests/run, or <target>/fmu/FoilHull.fmu), its model description read by FMPy, and FMU2Slave
+tests/run, or <target>/fmu/FoilHull.fmu) and the controller next to it, FoilHull's model
+description read by FMPy, and FMU2Slave
 instances with a logger that records every message. A missing FMU is a failure, never a skip."""
 
 import ctypes
@@ -38,9 +39,22 @@ def require_fmu() -> pathlib.Path:
     return path
 
 
+def require_controller_fmu() -> pathlib.Path:
+    """FoilController.fmu, which packaging writes next to FoilHull.fmu."""
+    path = pathlib.Path(os.environ.get("FOILCONTROLLER_FMU") or fmu_path().parent / "FoilController.fmu")
+    if not path.is_file():
+        pytest.fail(f"{path} does not exist: run `cargo run --release -p packaging` first")
+    return path
+
+
 @pytest.fixture(scope="session")
 def fmu() -> pathlib.Path:
     return require_fmu()
+
+
+@pytest.fixture(scope="session")
+def controller_fmu() -> pathlib.Path:
+    return require_controller_fmu()
 
 
 @pytest.fixture(scope="session")

@@ -19,10 +19,12 @@ from conftest import all_finite, real_outputs, require_fmu, run_steps
 H = 0.05
 
 
-def test_fmpy_validate_finds_no_problems(fmu):
-    assert validate_fmu(str(fmu)) == []
+@pytest.mark.parametrize("which", ["FoilHull", "FoilController"])
+def test_fmpy_validate_finds_no_problems(fmu, controller_fmu, which):
+    path = fmu if which == "FoilHull" else controller_fmu
+    assert validate_fmu(str(path)) == []
     # The command line tool's exit code is the number of problems.
-    cli = subprocess.run([sys.executable, "-m", "fmpy", "validate", str(fmu)], capture_output=True, text=True)
+    cli = subprocess.run([sys.executable, "-m", "fmpy", "validate", str(path)], capture_output=True, text=True)
     assert cli.returncode == 0, cli.stdout + cli.stderr
 
 

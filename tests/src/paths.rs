@@ -52,3 +52,17 @@ pub fn fmu_under_test() -> PathBuf {
     );
     path
 }
+
+/// The controller FMU the tests load: `FOILCONTROLLER_FMU` or `<target>/fmu/FoilController.fmu`
+/// (written by packaging next to FoilHull.fmu). A missing FMU fails, it never skips.
+pub fn controller_fmu_under_test() -> PathBuf {
+    let path = std::env::var_os("FOILCONTROLLER_FMU")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| fmu_dir().join("FoilController.fmu"));
+    assert!(
+        path.is_file(),
+        "{} does not exist: run `cargo run --release -p packaging` first",
+        path.display()
+    );
+    path
+}
