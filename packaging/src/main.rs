@@ -5,6 +5,7 @@
 //! directory and loaded with the foilhull-tests importer, exactly as the Rust tests do),
 //! prints a summary and writes `target/fmu/default_scenario.csv` and `default_scenario.svg`.
 
+mod dossier;
 mod plot;
 mod zipfmu;
 
@@ -39,6 +40,7 @@ fn run() -> Result<(), String> {
     let fmu_path = paths::packaged_fmu();
     let database = paths::workspace_root().join("model/tests/data/wamit/default_ship");
     zipfmu::write_fmu(&fmu_path, &so, &database)?;
+    dossier::write(&fmu_path, &out_dir)?;
     let osp = out_dir.join(format!("{}_OspModelDescription.xml", md::MODEL_IDENTIFIER));
     std::fs::write(&osp, md::osp_model_description_xml())
         .map_err(|e| format!("{}: {e}", osp.display()))?;

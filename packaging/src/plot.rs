@@ -271,3 +271,267 @@ impl Line {
 /// The colours of `chart`'s lines: with the foils, without them.
 pub const WITH_COLOUR: &str = WITH;
 pub const WITHOUT_COLOUR: &str = WITHOUT;
+
+/// How a series of a `grid` panel is drawn.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Style {
+    /// A polyline through the points.
+    Line,
+    /// A dashed polyline.
+    Dashed,
+    /// An open circle at every point (measurements).
+    Markers,
+    /// A polyline with a small filled square at every point.
+    LineMarkers,
+}
+
+/// One series of a `grid` panel.
+pub struct Series {
+    pub legend: String,
+    pub colour: &'static str,
+    pub style: Style,
+    pub points: Vec<(f64, f64)>,
+}
+
+/// One panel of a `grid`: its title, axis labels and ranges (the x axis logarithmic when
+/// `log_x`), its series.
+pub struct Panel {
+    pub title: String,
+    pub x_label: String,
+    pub y_label: String,
+    pub x_range: (f64, f64),
+    pub y_range: (f64, f64),
+    pub log_x: bool,
+    pub series: Vec<Series>,
+}
+
+/// Colours of the `grid` series beyond `WITH_COLOUR` and `WITHOUT_COLOUR`.
+pub const BLACK: &str = "#222222";
+pub const ORANGE: &str = "#e67e22";
+
+const GRID_PANEL_HEIGHT: f64 = 200.0;
+const GRID_TOP: f64 = 40.0;
+const GRID_LEFT: f64 = 60.0;
+const GRID_GAP_X: f64 = 70.0;
+const GRID_GAP_Y: f64 = 80.0;
+
+/// Escapes text for SVG element content.
+fn escape_text(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+/// About five tidy tick values over [lo, hi].
+fn ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let span = (hi - lo).abs().max(1e-12);
+    let raw = span / 5.0;
+    let decade = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 2.5, 5.0, 10.0]
+        .iter()
+        .map(|k| k * decade)
+        .find(|&s| s >= raw)
+        .unwrap_or(10.0 * decade);
+    let first = (lo / step).ceil() as i64;
+    let last = (hi / step + 1e-9).floor() as i64;
+    (first..=last).map(|i| i as f64 * step).collect()
+}
+
+/// A tick label without trailing zeros.
+fn tick_label(v: f64) -> String {
+    if v == 0.0 {
+        return "0".into();
+    }
+    let s = format!("{v:.4}");
+    s.trim_end_matches('0').trim_end_matches('.').to_string()
+}
+
+/// An SVG of panels in `columns` columns under a `title`, each with its own axes, tick
+/// labels, legend and series (lines, dashed lines, markers); points outside a panel's ranges
+/// are clipped to it. `id` prefixes the figure's element ids (unique within a page).
+pub fn grid(id: &str, title: &str, columns: usize, panels: &[Panel]) -> String {
+    let columns = columns.max(1);
+    let rows = panels.len().div_ceil(columns);
+    let panel_w = (WIDTH - GRID_LEFT - RIGHT - (columns - 1) as f64 * GRID_GAP_X) / columns as f64;
+    let height = GRID_TOP + rows as f64 * (GRID_PANEL_HEIGHT + GRID_GAP_Y);
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH}" height="{height}" viewBox="0 0 {WIDTH} {height}" font-family="sans-serif" font-size="11">"#
+    );
+    let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
+    let _ = writeln!(
+        s,
+        r#"<text x="{GRID_LEFT}" y="18" font-size="13">{}</text>"#,
+        escape_text(title)
+    );
+    for (n, p) in panels.iter().enumerate() {
+        let x0 = GRID_LEFT + (n % columns) as f64 * (panel_w + GRID_GAP_X);
+        let y0 = GRID_TOP + (n / columns) as f64 * (GRID_PANEL_HEIGHT + GRID_GAP_Y);
+        grid_panel(&mut s, p, (x0, y0), panel_w, &format!("{id}-clip{n}"));
+    }
+    s.push_str("</svg>\n");
+    s
+}
+
+/// One panel of `grid` at its top-left corner `(x0, y0)`, `w` wide.
+fn grid_panel(s: &mut String, p: &Panel, (x0, y0): (f64, f64), w: f64, clip: &str) {
+    let h = GRID_PANEL_HEIGHT;
+    let fx = |x: f64| if p.log_x { x.max(1e-300).log10() } else { x };
+    let (xa, xb) = (fx(p.x_range.0), fx(p.x_range.1));
+    let (ya, yb) = p.y_range;
+    let x_of = |x: f64| x0 + (fx(x) - xa) / (xb - xa) * w;
+    let y_of = |y: f64| y0 + h - (y - ya) / (yb - ya) * h;
+    let _ = writeln!(
+        s,
+        r#"<clipPath id="{clip}"><rect x="{x0}" y="{y0}" width="{w}" height="{h}"/></clipPath>"#
+    );
+    let _ = writeln!(
+        s,
+        r##"<rect x="{x0}" y="{y0}" width="{w}" height="{h}" fill="none" stroke="#888"/>"##
+    );
+    let _ = writeln!(
+        s,
+        r#"<text x="{x0}" y="{}" font-size="12">{}</text>"#,
+        y0 - 6.0,
+        escape_text(&p.title)
+    );
+    let x_ticks: Vec<f64> = if p.log_x {
+        let (a, b) = (xa.floor() as i32, xb.ceil() as i32);
+        (a..=b)
+            .flat_map(|e| [1.0, 2.0, 5.0].map(|m| m * 10f64.powi(e)))
+            .filter(|&v| fx(v) >= xa - 1e-9 && fx(v) <= xb + 1e-9)
+            .collect()
+    } else {
+        ticks(p.x_range.0, p.x_range.1)
+    };
+    for v in x_ticks {
+        let x = x_of(v);
+        let _ = writeln!(
+            s,
+            r##"<line x1="{x:.1}" y1="{y0}" x2="{x:.1}" y2="{}" stroke="#eee"/>"##,
+            y0 + h
+        );
+        let _ = writeln!(
+            s,
+            r#"<text x="{x:.1}" y="{}" text-anchor="middle">{}</text>"#,
+            y0 + h + 13.0,
+            tick_label(v)
+        );
+    }
+    for v in ticks(ya, yb) {
+        let y = y_of(v);
+        let _ = writeln!(
+            s,
+            r##"<line x1="{x0}" y1="{y:.1}" x2="{}" y2="{y:.1}" stroke="#eee"/>"##,
+            x0 + w
+        );
+        let _ = writeln!(
+            s,
+            r#"<text x="{}" y="{:.1}" text-anchor="end">{}</text>"#,
+            x0 - 4.0,
+            y + 4.0,
+            tick_label(v)
+        );
+    }
+    let _ = writeln!(
+        s,
+        r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
+        x0 + w / 2.0,
+        y0 + h + 27.0,
+        escape_text(&p.x_label)
+    );
+    let _ = writeln!(
+        s,
+        r#"<text x="{}" y="{}" text-anchor="middle" transform="rotate(-90 {} {})">{}</text>"#,
+        x0 - 42.0,
+        y0 + h / 2.0,
+        x0 - 42.0,
+        y0 + h / 2.0,
+        escape_text(&p.y_label)
+    );
+    let _ = writeln!(s, r#"<g clip-path="url(#{clip})">"#);
+    for series in &p.series {
+        let pts: Vec<(f64, f64)> = series
+            .points
+            .iter()
+            .filter(|(x, y)| x.is_finite() && y.is_finite() && (!p.log_x || *x > 0.0))
+            .map(|&(x, y)| (x_of(x), y_of(y)))
+            .collect();
+        let line = |s: &mut String, dash: &str| {
+            let mut list = String::new();
+            for (x, y) in &pts {
+                let _ = write!(list, "{x:.1},{y:.1} ");
+            }
+            let _ = writeln!(
+                s,
+                r#"<polyline fill="none" stroke="{}" stroke-width="1.4"{dash} points="{list}"/>"#,
+                series.colour
+            );
+        };
+        match series.style {
+            Style::Line => line(s, ""),
+            Style::Dashed => line(s, r#" stroke-dasharray="5,3""#),
+            Style::Markers => {
+                for (x, y) in &pts {
+                    let _ = writeln!(
+                        s,
+                        r#"<circle cx="{x:.1}" cy="{y:.1}" r="3" fill="none" stroke="{}" stroke-width="1.2"/>"#,
+                        series.colour
+                    );
+                }
+            }
+            Style::LineMarkers => {
+                line(s, "");
+                for (x, y) in &pts {
+                    let _ = writeln!(
+                        s,
+                        r#"<rect x="{:.1}" y="{:.1}" width="4" height="4" fill="{}"/>"#,
+                        x - 2.0,
+                        y - 2.0,
+                        series.colour
+                    );
+                }
+            }
+        }
+    }
+    s.push_str("</g>\n");
+    // Legend, top right inside the panel.
+    for (i, series) in p.series.iter().enumerate() {
+        let y = y0 + 14.0 + 13.0 * i as f64;
+        let x = x0 + w - 8.0;
+        let _ = writeln!(
+            s,
+            r#"<text x="{}" y="{y}" text-anchor="end" fill="{}">{}</text>"#,
+            x - 22.0,
+            series.colour,
+            escape_text(&series.legend)
+        );
+        match series.style {
+            Style::Markers => {
+                let _ = writeln!(
+                    s,
+                    r#"<circle cx="{}" cy="{}" r="3" fill="none" stroke="{}" stroke-width="1.2"/>"#,
+                    x - 9.0,
+                    y - 4.0,
+                    series.colour
+                );
+            }
+            style => {
+                let dash = if style == Style::Dashed {
+                    r#" stroke-dasharray="5,3""#
+                } else {
+                    ""
+                };
+                let _ = writeln!(
+                    s,
+                    r#"<line x1="{}" y1="{}" x2="{x}" y2="{}" stroke="{}" stroke-width="1.4"{dash}/>"#,
+                    x - 18.0,
+                    y - 4.0,
+                    y - 4.0,
+                    series.colour
+                );
+            }
+        }
+    }
+}

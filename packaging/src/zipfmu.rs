@@ -83,3 +83,21 @@ pub fn write_fmu(fmu_path: &Path, so: &Path, database: &Path) -> Result<(), Stri
     zip.finish().map_err(zip_err)?;
     std::fs::rename(&partial, fmu_path).map_err(|e| format!("{}: {e}", fmu_path.display()))
 }
+
+/// Adds the text file `name` with `bytes` to the finished archive at `fmu_path` (deflate,
+/// mode 0644), as `write_fmu` writes its text entries.
+pub fn append(fmu_path: &Path, name: &str, bytes: &[u8]) -> Result<(), String> {
+    let file = std::fs::OpenOptions::new()
+        .read(true)
+        .write(true)
+        .open(fmu_path)
+        .map_err(|e| format!("{}: {e}", fmu_path.display()))?;
+    let mut zip = ZipWriter::new_append(file).map_err(zip_err)?;
+    let text = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .unix_permissions(0o644);
+    zip.start_file(name, text).map_err(zip_err)?;
+    zip.write_all(bytes).map_err(zip_err)?;
+    zip.finish().map_err(zip_err)?;
+    Ok(())
+}
