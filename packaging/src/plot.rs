@@ -496,7 +496,18 @@ fn grid_panel(s: &mut String, p: &Panel, (x0, y0): (f64, f64), w: f64, clip: &st
         }
     }
     s.push_str("</g>\n");
-    // Legend, top right inside the panel.
+    // Legend, top right inside the panel, on a light background.
+    let longest = p.series.iter().map(|s| s.legend.chars().count()).max();
+    if let Some(chars) = longest {
+        let lw = 6.2 * chars as f64 + 34.0;
+        let _ = writeln!(
+            s,
+            r#"<rect x="{:.1}" y="{}" width="{lw:.1}" height="{}" fill="white" fill-opacity="0.85"/>"#,
+            x0 + w - 4.0 - lw,
+            y0 + 3.0,
+            13.0 * p.series.len() as f64 + 4.0
+        );
+    }
     for (i, series) in p.series.iter().enumerate() {
         let y = y0 + 14.0 + 13.0 * i as f64;
         let x = x0 + w - 8.0;

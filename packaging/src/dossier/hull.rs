@@ -434,7 +434,7 @@ fn axis_top(a: &[(f64, f64, f64)], b: &[(f64, f64, f64)], k: usize) -> f64 {
         .chain(b)
         .map(|p| if k == 1 { p.1 } else { p.2 })
         .fold(0.0, f64::max);
-    (m * 1.1 * 2.0).ceil().max(4.0) / 2.0
+    (m * 1.35 * 2.0).ceil().max(4.0) / 2.0
 }
 
 fn tank_figure(h: &Hulls) -> String {
