@@ -141,7 +141,12 @@ seas, 180° head seas, 90° waves travelling to port (coming from starboard).</l
 <p>The core seed ship (Belibassakis &amp; Politis 2013): L = 50 m, B = 6.70 m, T = 2.80 m, \
 C<sub>B</sub> = 0.533, displacement 512 t, GM = 0.9 m, at 10.6 kn in head seas, \
 Bretschneider spectrum with H<sub>s</sub> = 5 m, T<sub>p</sub> = 11 s (sea condition 5). \
-Default experiment: 0 to {} s with communication step {} s.</p>\n",
+Default experiment: 0 to {} s with communication step {} s.</p>
+<h2 id=\"validation\">Validation</h2>
+<p>The validation dossier <a href=\"validation.html\">validation.html</a>, next to this page, holds \
+the hull against Journee's towing tank and Capytaine, the foil against Theodorsen, Garrick and \
+flapping-foil experiments, the seeds' results beside FoilHull's and the headline walk, each \
+figure with the command that reproduces it.</p>\n",
         real_text(DEFAULT_STOP_TIME_S),
         real_text(DEFAULT_STEP_SIZE_S)
     )

@@ -221,8 +221,15 @@ fn documentation_is_well_formed_self_contained_and_lists_every_variable_once() {
     assert!(head
         .child("title")
         .is_some_and(|t| t.text.contains("FoilHull")));
+    // One link only: to the validation dossier packaging writes beside it in documentation/.
+    let dossier_link = "href=\"validation.html\"";
+    assert_eq!(html.matches(dossier_link).count(), 1);
+    let others = html.replace(dossier_link, "");
     for forbidden in ["<script", "src=", "href=", "http://", "https://", "<link"] {
-        assert!(!html.contains(forbidden), "not self-contained: {forbidden}");
+        assert!(
+            !others.contains(forbidden),
+            "not self-contained: {forbidden}"
+        );
     }
     let headings: Vec<&str> = body.children_named("h2").map(|h| h.text.as_str()).collect();
     for section in ["Parameters", "Inputs", "Outputs", "Calculated parameters"] {
