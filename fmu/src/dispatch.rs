@@ -10,6 +10,7 @@
 
 use crate::instance::{Instance, Phase, Value};
 use crate::simulation::Simulation;
+use foilhull_fmi2::entry::Component;
 use foilhull_model::ship::ShipFoilOutput;
 use foilhull_model_description::{
     variable_index, variables, Causality, FoilOut, Key, VarType, Variability, Variable,

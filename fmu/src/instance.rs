@@ -15,6 +15,7 @@
 //! debug logging is on and their category is enabled.
 
 use crate::simulation::{self, Built, Simulation};
+use foilhull_fmi2::entry::Component;
 use foilhull_fmi2::{fmi2ComponentEnvironment, Log, Logger};
 use foilhull_model::ship::SurgeForces;
 use foilhull_model_description::{
@@ -208,6 +209,25 @@ pub struct Instance {
     pub strings: Vec<CString>,
 }
 
+impl Component for Instance {
+    fn is_live(&self) -> bool {
+        self.magic == INSTANCE_MAGIC
+    }
+
+    fn phase(&self) -> Phase {
+        self.core.phase
+    }
+
+    fn set_fatal(&mut self) {
+        self.core.phase = Phase::Fatal;
+    }
+
+    /// Sends `message` to the importer's logger (`Log::log`).
+    fn log(&self, status: Status, category: Category, message: &str) {
+        self.log.log(status, category, message);
+    }
+}
+
 impl Instance {
     /// A new instance (name, logger and resource location already checked by the caller).
     pub fn new(
@@ -237,10 +257,6 @@ impl Instance {
         }
     }
 
-    pub fn is_live(&self) -> bool {
-        self.magic == INSTANCE_MAGIC
-    }
-
     /// Marks the memory as no longer an instance (just before it is freed).
     pub fn retire(&mut self) {
         self.magic = 0;
@@ -250,46 +266,12 @@ impl Instance {
         &self.name
     }
 
-    pub fn phase(&self) -> Phase {
-        self.core.phase
-    }
-
     // --- logging ------------------------------------------------------------------------
-
-    /// Sends `message` to the importer's logger (`Log::log`).
-    pub fn log(&self, status: Status, category: Category, message: &str) {
-        self.log.log(status, category, message);
-    }
-
-    /// Logs an error of `function` and returns Error; the state does not change.
-    pub fn reject(&self, function: &str, message: &str) -> Status {
-        self.log(
-            Status::Error,
-            Category::StatusError,
-            &format!("{function}: {message}"),
-        );
-        Status::Error
-    }
 
     /// Logs an error of `function`, enters the Error state and returns Error.
     pub fn fail(&mut self, function: &str, message: &str) -> Status {
         self.core.phase = Phase::Error;
         self.reject(function, message)
-    }
-
-    /// Ok if the current state is one of `allowed`, else a logged Error.
-    pub fn require(&self, function: &str, allowed: &[Phase]) -> Result<(), Status> {
-        if allowed.contains(&self.core.phase) {
-            Ok(())
-        } else {
-            Err(self.reject(
-                function,
-                &format!(
-                    "illegal call in state {:?} (allowed in {:?})",
-                    self.core.phase, allowed
-                ),
-            ))
-        }
     }
 
     /// fmi2SetDebugLogging.

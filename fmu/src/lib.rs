@@ -21,12 +21,16 @@ use instance::{Instance, Value};
 use libc::{c_char, size_t};
 use state::Snapshot;
 use std::ffi::{CStr, CString};
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::panic::catch_unwind;
 
 use foilhull_model_description::VarType;
 
+use foilhull_fmi2::entry::{
+    category_names, component, experiment_times, instantiate, step_arguments, value_references,
+    with_component, Component,
+};
 pub use foilhull_fmi2::types::*;
-use foilhull_fmi2::{send_log, string_arg, Category, Phase, Status};
+use foilhull_fmi2::{string_arg, Category, Phase, Status};
 
 /// The GUID this binary accepts in fmi2Instantiate (that of its modelDescription.xml).
 pub fn guid() -> String {
@@ -73,69 +77,14 @@ const STATUS_STATES: &[Phase] = &[
 // Wrappers
 // ---------------------------------------------------------------------------------------------
 
-/// The live instance behind a component pointer.
+/// The live FoilHull instance behind a component pointer (`entry::component`).
 unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
-    if c.is_null() {
-        return None;
-    }
-    // SAFETY: non-NULL components are the boxes fmi2Instantiate returned; the magic catches
-    // pointers that are not (or no longer) instances in the common cases.
-    let inst = unsafe { &mut *(c as *mut Instance) };
-    inst.is_live().then_some(inst)
+    unsafe { component::<Instance>(c) }
 }
 
-/// Runs `f` on the instance behind `c`: Error for NULL, Fatal after a panic.
+/// Runs `f` on the instance behind `c` (`entry::with_component`).
 fn with_instance(c: fmi2Component, f: impl FnOnce(&mut Instance) -> Status) -> fmi2Status {
-    let Some(inst) = (unsafe { instance(c) }) else {
-        return fmi2Error;
-    };
-    if inst.phase() == Phase::Fatal {
-        inst.reject(
-            "fmi2",
-            "the instance is in the Fatal state after an internal error",
-        );
-        return fmi2Error;
-    }
-    match catch_unwind(AssertUnwindSafe(|| f(inst))) {
-        Ok(status) => status.code(),
-        Err(panic) => {
-            let what = panic
-                .downcast_ref::<&str>()
-                .map(|s| s.to_string())
-                .or_else(|| panic.downcast_ref::<String>().cloned())
-                .unwrap_or_default();
-            if let Some(inst) = unsafe { instance(c) } {
-                inst.core.phase = Phase::Fatal;
-                inst.log(
-                    Status::Fatal,
-                    Category::Error,
-                    &format!("internal error (panic): {what}"),
-                );
-            }
-            fmi2Fatal
-        }
-    }
-}
-
-/// The two arrays of a get/set call, or a logged Error for NULL arrays with nvr > 0.
-unsafe fn arrays<'a, T>(
-    inst: &Instance,
-    function: &str,
-    vr: *const fmi2ValueReference,
-    nvr: size_t,
-    values: *const T,
-) -> Result<(&'a [fmi2ValueReference], usize), Status> {
-    if nvr == 0 {
-        return Ok((&[], 0));
-    }
-    if vr.is_null() || values.is_null() {
-        return Err(inst.reject(
-            function,
-            &format!("NULL value reference or value array with nvr = {nvr}"),
-        ));
-    }
-    // SAFETY: the importer passes arrays of nvr elements.
-    Ok((unsafe { std::slice::from_raw_parts(vr, nvr) }, nvr))
+    with_component(c, f)
 }
 
 fn get_values<T>(
@@ -151,11 +100,11 @@ fn get_values<T>(
         if let Err(s) = inst.require(function, GET_STATES) {
             return s;
         }
-        let (refs, n) = match unsafe { arrays(inst, function, vr, nvr, value as *const T) } {
-            Ok(a) => a,
+        let refs = match unsafe { value_references(inst, function, vr, nvr, value as *const T) } {
+            Ok(r) => r,
             Err(s) => return s,
         };
-        let mut out = Vec::with_capacity(n);
+        let mut out = Vec::with_capacity(refs.len());
         for r in refs {
             match dispatch::get_value(inst, *r, var_type) {
                 Ok(v) => out.push(convert(inst, v)),
@@ -183,8 +132,8 @@ fn set_values<T: Copy>(
         if let Err(s) = inst.require(function, SET_STATES) {
             return s;
         }
-        let (refs, _) = match unsafe { arrays(inst, function, vr, nvr, value) } {
-            Ok(a) => a,
+        let refs = match unsafe { value_references(inst, function, vr, nvr, value) } {
+            Ok(r) => r,
             Err(s) => return s,
         };
         for (i, r) in refs.iter().enumerate() {
@@ -220,22 +169,10 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     categories: *const fmi2String,
 ) -> fmi2Status {
     with_instance(c, |inst| {
-        let mut names = Vec::with_capacity(nCategories);
-        if nCategories > 0 {
-            if categories.is_null() {
-                return inst.reject(
-                    "fmi2SetDebugLogging",
-                    "NULL categories with nCategories > 0",
-                );
-            }
-            for i in 0..nCategories {
-                // SAFETY: categories has nCategories elements.
-                match unsafe { string_arg(*categories.add(i)) } {
-                    Some(s) => names.push(s),
-                    None => return inst.reject("fmi2SetDebugLogging", "NULL category name"),
-                }
-            }
-        }
+        let names = match unsafe { category_names(nCategories, categories) } {
+            Ok(n) => n,
+            Err(e) => return inst.reject("fmi2SetDebugLogging", &e),
+        };
         inst.set_debug_logging(loggingOn != fmi2False, &names)
     })
 }
@@ -250,58 +187,27 @@ pub unsafe extern "C" fn fmi2Instantiate(
     _visible: fmi2Boolean,
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
-    let result = catch_unwind(|| {
-        if functions.is_null() {
-            return std::ptr::null_mut();
-        }
-        // SAFETY: non-NULL callbacks point to an fmi2CallbackFunctions struct.
-        let callbacks = unsafe { *functions };
-        let Some(logger) = callbacks.logger else {
-            return std::ptr::null_mut();
-        };
-        let env = callbacks.componentEnvironment;
-        let name = unsafe { string_arg(instanceName) }.unwrap_or_default();
-        let complain = |message: &str| {
-            let shown = if name.is_empty() { "FoilHull" } else { &name };
-            send_log(
-                logger,
-                env,
-                &CString::new(shown.replace('\0', "?")).unwrap_or_default(),
-                Status::Error,
-                "logStatusError",
-                &format!("fmi2Instantiate: {message}"),
-            );
-            std::ptr::null_mut()
-        };
-        if name.is_empty() {
-            return complain("NULL or empty instance name");
-        }
-        if fmuType != fmi2CoSimulation {
-            return complain(&format!(
-                "fmuType {fmuType} is not supported: FoilHull provides Co-Simulation only"
-            ));
-        }
-        let expected = guid();
-        match unsafe { string_arg(fmuGUID) } {
-            Some(g) if g == expected => {}
-            Some(g) => {
-                return complain(&format!(
-                    "GUID {g} does not match this binary's {expected}: modelDescription.xml and binary differ"
-                ))
-            }
-            None => return complain("NULL GUID"),
-        }
-        let location = unsafe { string_arg(fmuResourceLocation) };
-        let inst = Instance::new(
-            &name,
-            logger,
-            env,
-            location.as_deref(),
-            loggingOn != fmi2False,
-        );
-        Box::into_raw(Box::new(inst)) as fmi2Component
-    });
-    result.unwrap_or(std::ptr::null_mut())
+    unsafe {
+        instantiate(
+            "FoilHull",
+            guid,
+            instanceName,
+            fmuType,
+            fmuGUID,
+            fmuResourceLocation,
+            functions,
+            loggingOn,
+            |i| {
+                Instance::new(
+                    &i.name,
+                    i.logger,
+                    i.environment,
+                    i.resource_location.as_deref(),
+                    i.logging_on,
+                )
+            },
+        )
+    }
 }
 
 #[no_mangle]
@@ -329,19 +235,9 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
         if let Err(s) = inst.require(F, &[Phase::Instantiated]) {
             return s;
         }
-        if !startTime.is_finite() {
-            return inst.reject(F, &format!("startTime = {startTime} is not finite"));
-        }
-        let stop = if stopTimeDefined != fmi2False {
-            if !(stopTime.is_finite() && stopTime >= startTime) {
-                return inst.reject(
-                    F,
-                    &format!("stopTime = {stopTime} must be finite and >= startTime = {startTime}"),
-                );
-            }
-            Some(stopTime)
-        } else {
-            None
+        let stop = match experiment_times(startTime, stopTimeDefined, stopTime) {
+            Ok((_, stop)) => stop,
+            Err(e) => return inst.reject(F, &e),
         };
         let tolerance = (toleranceDefined != fmi2False).then_some(tolerance);
         inst.core.experiment = instance::Experiment {
@@ -823,28 +719,8 @@ fn simulation_step(inst: &mut Instance, t: f64, h: f64) -> Status {
     if let Err(s) = inst.require(F, &[Phase::StepComplete]) {
         return s;
     }
-    if !(h > 0.0 && h.is_finite()) {
-        return inst.reject(
-            F,
-            &format!("communicationStepSize = {h} must be > 0 and finite"),
-        );
-    }
-    let now = inst.core.time;
-    let tolerance = 1e-9 * now.abs().max(1.0) + 1e-12;
-    if !t.is_finite() || (t - now).abs() > tolerance {
-        return inst.reject(
-            F,
-            &format!("currentCommunicationPoint = {t} is not the instance time {now}"),
-        );
-    }
-    if let Some(stop) = inst.core.experiment.stop_time {
-        let end = t + h;
-        if end > stop + 1e-9 * stop.abs().max(1.0) + 1e-12 {
-            return inst.reject(
-                F,
-                &format!("the step ends at {end}, past the stop time {stop}"),
-            );
-        }
+    if let Err(e) = step_arguments(inst.core.time, t, h, inst.core.experiment.stop_time) {
+        return inst.reject(F, &e);
     }
     // The pitch commands of the enabled foils (pitchMode 3) for this step.
     let commands = inst.core.values.pitch_commands();

@@ -6,6 +6,7 @@
 //! controller; Fatal after a panic. A rejected call or value logs, returns fmi2Error and
 //! changes nothing.
 
+use foilhull_fmi2::entry::Component;
 use foilhull_fmi2::{fmi2ComponentEnvironment, Category, Log, Logger, Phase, Status};
 use foilhull_model::foil_control::{
     ControllerSettings, FoilController, FreeAngleSource, InflowSource, Measurements, PitchLaw,
@@ -56,6 +57,24 @@ fn start_values() -> Vec<Value> {
         .collect()
 }
 
+impl Component for Instance {
+    fn is_live(&self) -> bool {
+        self.magic == INSTANCE_MAGIC
+    }
+
+    fn phase(&self) -> Phase {
+        self.phase
+    }
+
+    fn set_fatal(&mut self) {
+        self.phase = Phase::Fatal;
+    }
+
+    fn log(&self, status: Status, category: Category, message: &str) {
+        self.log.log(status, category, message);
+    }
+}
+
 impl Instance {
     pub fn new(
         name: &str,
@@ -75,46 +94,13 @@ impl Instance {
         }
     }
 
-    pub fn is_live(&self) -> bool {
-        self.magic == INSTANCE_MAGIC
-    }
-
     /// Marks the memory as no longer an instance (just before it is freed).
     pub fn retire(&mut self) {
         self.magic = 0;
     }
 
-    pub fn log(&self, status: Status, category: Category, message: &str) {
-        self.log.log(status, category, message);
-    }
-
     pub fn log_mut(&mut self) -> &mut Log {
         &mut self.log
-    }
-
-    /// Logs an error of `function` and returns Error; nothing changes.
-    pub fn reject(&self, function: &str, message: &str) -> Status {
-        self.log(
-            Status::Error,
-            Category::StatusError,
-            &format!("{function}: {message}"),
-        );
-        Status::Error
-    }
-
-    /// Ok if the current state is one of `allowed`, else a logged Error.
-    pub fn require(&self, function: &str, allowed: &[Phase]) -> Result<(), Status> {
-        if allowed.contains(&self.phase) {
-            Ok(())
-        } else {
-            Err(self.reject(
-                function,
-                &format!(
-                    "illegal call in state {:?} (allowed in {:?})",
-                    self.phase, allowed
-                ),
-            ))
-        }
     }
 
     /// fmi2Reset: back to Instantiated with start values.

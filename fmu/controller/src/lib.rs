@@ -13,12 +13,16 @@
 
 pub mod instance;
 
+use foilhull_fmi2::entry::{
+    category_names, component, experiment_times, instantiate, step_arguments, value_references,
+    with_component, Component,
+};
 use foilhull_fmi2::*;
 use foilhull_model_description::{controller_guid, VarType};
 use instance::{Instance, Value};
 use libc::{c_char, size_t};
 use std::ffi::CStr;
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::panic::catch_unwind;
 
 const TYPES_PLATFORM: &CStr = c"default";
 const VERSION: &CStr = c"2.0";
@@ -36,69 +40,9 @@ const SET_STATES: &[Phase] = &[
     Phase::StepComplete,
 ];
 
-/// The live instance behind a component pointer.
-unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
-    if c.is_null() {
-        return None;
-    }
-    // SAFETY: non-NULL components are the boxes fmi2Instantiate returned; the magic catches
-    // pointers that are not (or no longer) instances in the common cases.
-    let inst = unsafe { &mut *(c as *mut Instance) };
-    inst.is_live().then_some(inst)
-}
-
-/// Runs `f` on the instance behind `c`: Error for NULL, Fatal after a panic.
+/// Runs `f` on the controller instance behind `c` (`entry::with_component`).
 fn with_instance(c: fmi2Component, f: impl FnOnce(&mut Instance) -> Status) -> fmi2Status {
-    let Some(inst) = (unsafe { instance(c) }) else {
-        return fmi2Error;
-    };
-    if inst.phase == Phase::Fatal {
-        inst.reject(
-            "fmi2",
-            "the instance is in the Fatal state after an internal error",
-        );
-        return fmi2Error;
-    }
-    match catch_unwind(AssertUnwindSafe(|| f(inst))) {
-        Ok(status) => status.code(),
-        Err(panic) => {
-            let what = panic
-                .downcast_ref::<&str>()
-                .map(|s| s.to_string())
-                .or_else(|| panic.downcast_ref::<String>().cloned())
-                .unwrap_or_default();
-            if let Some(inst) = unsafe { instance(c) } {
-                inst.phase = Phase::Fatal;
-                inst.log(
-                    Status::Fatal,
-                    Category::Error,
-                    &format!("internal error (panic): {what}"),
-                );
-            }
-            fmi2Fatal
-        }
-    }
-}
-
-/// The value references of a get/set call, or a logged Error for NULL arrays with nvr > 0.
-unsafe fn references<'a, T>(
-    inst: &Instance,
-    function: &str,
-    vr: *const fmi2ValueReference,
-    nvr: size_t,
-    values: *const T,
-) -> Result<&'a [fmi2ValueReference], Status> {
-    if nvr == 0 {
-        return Ok(&[]);
-    }
-    if vr.is_null() || values.is_null() {
-        return Err(inst.reject(
-            function,
-            &format!("NULL value reference or value array with nvr = {nvr}"),
-        ));
-    }
-    // SAFETY: the importer passes arrays of nvr elements.
-    Ok(unsafe { std::slice::from_raw_parts(vr, nvr) })
+    with_component(c, f)
 }
 
 fn get_values<T>(
@@ -112,7 +56,7 @@ fn get_values<T>(
         if let Err(s) = inst.require(function, GET_STATES) {
             return s;
         }
-        let refs = match unsafe { references(inst, function, vr, nvr, value as *const T) } {
+        let refs = match unsafe { value_references(inst, function, vr, nvr, value as *const T) } {
             Ok(r) => r,
             Err(s) => return s,
         };
@@ -142,7 +86,7 @@ fn set_values<T: Copy>(
         if let Err(s) = inst.require(function, SET_STATES) {
             return s;
         }
-        let refs = match unsafe { references(inst, function, vr, nvr, value) } {
+        let refs = match unsafe { value_references(inst, function, vr, nvr, value) } {
             Ok(r) => r,
             Err(s) => return s,
         };
@@ -185,17 +129,10 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 ) -> fmi2Status {
     with_instance(c, |inst| {
         const F: &str = "fmi2SetDebugLogging";
-        let mut names = Vec::with_capacity(nCategories);
-        if nCategories > 0 && categories.is_null() {
-            return inst.reject(F, "NULL categories with nCategories > 0");
-        }
-        for i in 0..nCategories {
-            // SAFETY: categories has nCategories elements.
-            match unsafe { string_arg(*categories.add(i)) } {
-                Some(s) => names.push(s),
-                None => return inst.reject(F, "NULL category name"),
-            }
-        }
+        let names = match unsafe { category_names(nCategories, categories) } {
+            Ok(n) => n,
+            Err(e) => return inst.reject(F, &e),
+        };
         match inst
             .log_mut()
             .set_debug_logging(loggingOn != fmi2False, &names)
@@ -211,66 +148,30 @@ pub unsafe extern "C" fn fmi2Instantiate(
     instanceName: fmi2String,
     fmuType: fmi2Type,
     fmuGUID: fmi2String,
-    _fmuResourceLocation: fmi2String,
+    fmuResourceLocation: fmi2String,
     functions: *const fmi2CallbackFunctions,
     _visible: fmi2Boolean,
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
-    let result = catch_unwind(|| {
-        if functions.is_null() {
-            return std::ptr::null_mut();
-        }
-        // SAFETY: non-NULL callbacks point to an fmi2CallbackFunctions struct.
-        let callbacks = unsafe { *functions };
-        let Some(logger) = callbacks.logger else {
-            return std::ptr::null_mut();
-        };
-        let env = callbacks.componentEnvironment;
-        let name = unsafe { string_arg(instanceName) }.unwrap_or_default();
-        let complain = |message: &str| {
-            let shown = if name.is_empty() {
-                "FoilController"
-            } else {
-                &name
-            };
-            send_log(
-                logger,
-                env,
-                &c_string_lossy(shown),
-                Status::Error,
-                "logStatusError",
-                &format!("fmi2Instantiate: {message}"),
-            );
-            std::ptr::null_mut()
-        };
-        if name.is_empty() {
-            return complain("NULL or empty instance name");
-        }
-        if fmuType != fmi2CoSimulation {
-            return complain(&format!(
-                "fmuType {fmuType} is not supported: FoilController provides Co-Simulation only"
-            ));
-        }
-        let expected = controller_guid();
-        match unsafe { string_arg(fmuGUID) } {
-            Some(g) if g == expected => {}
-            Some(g) => {
-                return complain(&format!(
-                    "GUID {g} does not match this binary's {expected}: modelDescription.xml and binary differ"
-                ))
-            }
-            None => return complain("NULL GUID"),
-        }
-        let inst = Instance::new(&name, logger, env, loggingOn != fmi2False);
-        Box::into_raw(Box::new(inst)) as fmi2Component
-    });
-    result.unwrap_or(std::ptr::null_mut())
+    unsafe {
+        instantiate(
+            "FoilController",
+            controller_guid,
+            instanceName,
+            fmuType,
+            fmuGUID,
+            fmuResourceLocation,
+            functions,
+            loggingOn,
+            |i| Instance::new(&i.name, i.logger, i.environment, i.logging_on),
+        )
+    }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     let _ = catch_unwind(|| {
-        if let Some(inst) = unsafe { instance(c) } {
+        if let Some(inst) = unsafe { component::<Instance>(c) } {
             inst.retire();
             // SAFETY: c came from Box::into_raw in fmi2Instantiate and is freed once (retired).
             drop(unsafe { Box::from_raw(c as *mut Instance) });
@@ -292,19 +193,9 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
         if let Err(s) = inst.require(F, &[Phase::Instantiated]) {
             return s;
         }
-        if !startTime.is_finite() {
-            return inst.reject(F, &format!("startTime = {startTime} is not finite"));
-        }
-        let stop = if stopTimeDefined != fmi2False {
-            if !(stopTime.is_finite() && stopTime >= startTime) {
-                return inst.reject(
-                    F,
-                    &format!("stopTime = {stopTime} must be finite and >= startTime = {startTime}"),
-                );
-            }
-            Some(stopTime)
-        } else {
-            None
+        let stop = match experiment_times(startTime, stopTimeDefined, stopTime) {
+            Ok((_, stop)) => stop,
+            Err(e) => return inst.reject(F, &e),
         };
         inst.start_time = startTime;
         inst.stop_time = stop;
@@ -616,28 +507,8 @@ pub unsafe extern "C" fn fmi2DoStep(
         if let Err(s) = inst.require(F, &[Phase::StepComplete]) {
             return s;
         }
-        if !(h > 0.0 && h.is_finite()) {
-            return inst.reject(
-                F,
-                &format!("communicationStepSize = {h} must be > 0 and finite"),
-            );
-        }
-        let now = inst.time;
-        let tolerance = 1e-9 * now.abs().max(1.0) + 1e-12;
-        if !t.is_finite() || (t - now).abs() > tolerance {
-            return inst.reject(
-                F,
-                &format!("currentCommunicationPoint = {t} is not the instance time {now}"),
-            );
-        }
-        if let Some(stop) = inst.stop_time {
-            let end = t + h;
-            if end > stop + 1e-9 * stop.abs().max(1.0) + 1e-12 {
-                return inst.reject(
-                    F,
-                    &format!("the step ends at {end}, past the stop time {stop}"),
-                );
-            }
+        if let Err(e) = step_arguments(inst.time, t, h, inst.stop_time) {
+            return inst.reject(F, &e);
         }
         match inst.step(h) {
             Ok(()) => {

@@ -10,6 +10,7 @@
 use foilhull_model_description::LOG_CATEGORIES;
 use std::ffi::{CStr, CString};
 
+pub mod entry;
 pub mod types;
 pub use types::*;
 
