@@ -143,9 +143,8 @@ fn rao_chart() -> Result<String, String> {
     ))
 }
 
-/// Runs `cargo build --release -p foilhull-fmu` into the same target directory and returns
-/// the cdylib's path.
-/// Builds a cdylib crate of the workspace in release mode: the path of its shared library.
+/// Builds a cdylib crate of the workspace in release mode into the same target directory: the
+/// path of its shared library.
 fn build_cdylib(target: &Path, package: &str, library: &str) -> Result<PathBuf, String> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let status = Command::new(&cargo)

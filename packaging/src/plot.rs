@@ -1,77 +1,34 @@
-//! A hand-written SVG of the default run (no plotting dependency: the plotting crates need a
-//! font library to lay out their text): the wave elevation at midship, heave and pitch with
-//! the wing and without it (the second run in the same sea), and the wing's thrust with its
-//! running mean and its angle of attack against time, one panel each with its own vertical
-//! scale.
+//! The packaging step's figures, drawn with plotters into SVG (its SVG backend writes text as
+//! `<text>` elements, so no font library is needed): the default run (`svg`), stacked x-y
+//! panels (`chart`, the RAOs) and the validation dossier's panel grids (`grid`).
 
 use foilhull_tests::scenario::Trajectory;
-use std::fmt::Write;
+use plotters::coord::Shift;
+use plotters::prelude::*;
 
-const WIDTH: f64 = 1000.0;
-const PANEL_HEIGHT: f64 = 150.0;
-const LEFT: f64 = 80.0;
-const RIGHT: f64 = 20.0;
-const TOP: f64 = 50.0;
-const GAP: f64 = 40.0;
+const WIDTH: u32 = 1000;
+const PANEL_HEIGHT: u32 = 190;
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 /// The curves' colours: the run with the foils, the run without them, a mean.
 const WITH: &str = "#1f4e9c";
 const WITHOUT: &str = "#c0392b";
 const MEAN: &str = "#27ae60";
 
-/// One curve of a panel: the output, which run, its colour.
-struct Curve {
-    name: &'static str,
-    bare: bool,
-    colour: &'static str,
-}
+/// The colours of `chart`'s lines: with the foils, without them.
+pub const WITH_COLOUR: &str = WITH;
+pub const WITHOUT_COLOUR: &str = WITHOUT;
+/// Colours of the `grid` series beyond `WITH_COLOUR` and `WITHOUT_COLOUR`.
+pub const BLACK: &str = "#222222";
+pub const ORANGE: &str = "#e67e22";
 
-/// The panels: label, scale to the plotted unit, curves.
-fn panels() -> [(&'static str, f64, Vec<Curve>); 5] {
-    let with = |name| Curve {
-        name,
-        bare: false,
-        colour: WITH,
-    };
-    let without = |name| Curve {
-        name,
-        bare: true,
-        colour: WITHOUT,
-    };
-    [
-        (
-            "wave elevation at midship [m]",
-            1.0,
-            vec![with("wave.elevation")],
-        ),
-        (
-            "heave of G, up [m]: with the wing (blue), without (red)",
-            1.0,
-            vec![without("ship.heave"), with("ship.heave")],
-        ),
-        (
-            "pitch, bow down [deg]: with the wing (blue), without (red)",
-            DEG,
-            vec![without("ship.pitch"), with("ship.pitch")],
-        ),
-        (
-            "the wing's thrust [kN] and its running mean (green)",
-            1e-3,
-            vec![
-                with("foil[1].thrust"),
-                Curve {
-                    name: "foil[1].meanThrust",
-                    bare: false,
-                    colour: MEAN,
-                },
-            ],
-        ),
-        (
-            "the wing's angle of attack [deg]",
-            DEG,
-            vec![with("foil[1].angleOfAttack")],
-        ),
-    ]
+type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
+type Failure = Box<dyn std::error::Error + 'static>;
+
+/// A `#rrggbb` colour.
+fn colour(hex: &str) -> RGBColor {
+    let channel =
+        |i: usize| u8::from_str_radix(hex.get(i..i + 2).unwrap_or("80"), 16).unwrap_or(128);
+    RGBColor(channel(1), channel(3), channel(5))
 }
 
 /// Largest absolute value, rounded up to a tidy axis limit.
@@ -91,61 +48,207 @@ fn axis_limit(values: &[f64]) -> f64 {
         .unwrap_or(10.0 * decade)
 }
 
+/// A vertical range with tidy limits on each side of zero that holds every finite value (a
+/// side without values stays at 0 unless the other is empty).
+fn value_range(values: &[f64]) -> (f64, f64) {
+    let below: Vec<f64> = values.iter().filter(|v| **v < 0.0).copied().collect();
+    let above: Vec<f64> = values.iter().filter(|v| **v > 0.0).copied().collect();
+    let lo = if below.is_empty() {
+        0.0
+    } else {
+        -axis_limit(&below)
+    };
+    let hi = if above.is_empty() && !below.is_empty() {
+        0.0
+    } else {
+        axis_limit(&above)
+    };
+    (lo, hi)
+}
+
+/// Draws into an SVG string of `height` pixels; a drawing error gives a one-line SVG saying so
+/// (the figures are a product of packaging, not a reason to fail it).
+fn render(height: u32, draw: impl FnOnce(&Area) -> Result<(), Failure>) -> String {
+    let mut out = String::new();
+    let result = {
+        let root = SVGBackend::with_string(&mut out, (WIDTH, height)).into_drawing_area();
+        root.fill(&WHITE)
+            .map_err(Failure::from)
+            .and_then(|()| draw(&root))
+            .and_then(|()| root.present().map_err(Failure::from))
+    };
+    match result {
+        Ok(()) => out + "\n",
+        Err(e) => format!(
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{WIDTH}\" height=\"40\"><text x=\"10\" y=\"20\">figure not drawn: {}</text></svg>\n",
+            e.to_string().replace('&', "and").replace('<', "(").replace('>', ")")
+        ),
+    }
+}
+
+/// The finite points of a curve, split where a point is not finite or (with `range`) falls
+/// outside the panel: plotters draws what it is given, so a panel's clipping is done here.
+fn runs(points: &[(f64, f64)], range: Option<((f64, f64), (f64, f64))>) -> Vec<Vec<(f64, f64)>> {
+    let inside = |&(x, y): &(f64, f64)| {
+        x.is_finite()
+            && y.is_finite()
+            && range.is_none_or(|((x0, x1), (y0, y1))| {
+                (x0.min(x1)..=x0.max(x1)).contains(&x) && (y0.min(y1)..=y0.max(y1)).contains(&y)
+            })
+    };
+    let mut out: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+    for p in points {
+        if inside(p) {
+            if let Some(run) = out.last_mut() {
+                run.push(*p);
+            }
+        } else if out.last().is_some_and(|run| !run.is_empty()) {
+            out.push(Vec::new());
+        }
+    }
+    out.retain(|run| !run.is_empty());
+    out
+}
+
+/// A legend entry: a short line in the series' colour.
+fn legend_line(c: RGBColor) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
+    move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
+}
+
+/// One curve of the default run's figure: the output, which run, its colour, its legend.
+struct Curve {
+    name: &'static str,
+    bare: bool,
+    colour: &'static str,
+    legend: &'static str,
+}
+
+/// The default run's panels: y label, scale to the plotted unit, curves.
+fn panels() -> [(&'static str, f64, Vec<Curve>); 5] {
+    let curve = |name, bare, colour, legend| Curve {
+        name,
+        bare,
+        colour,
+        legend,
+    };
+    [
+        (
+            "wave elevation at midship [m]",
+            1.0,
+            vec![curve("wave.elevation", false, WITH, "wave elevation")],
+        ),
+        (
+            "heave of G, up [m]",
+            1.0,
+            vec![
+                curve("ship.heave", true, WITHOUT, "without the wing"),
+                curve("ship.heave", false, WITH, "with the wing"),
+            ],
+        ),
+        (
+            "pitch, bow down [deg]",
+            DEG,
+            vec![
+                curve("ship.pitch", true, WITHOUT, "without the wing"),
+                curve("ship.pitch", false, WITH, "with the wing"),
+            ],
+        ),
+        (
+            "wing thrust [kN]",
+            1e-3,
+            vec![
+                curve("foil[1].thrust", false, WITH, "thrust"),
+                curve("foil[1].meanThrust", false, MEAN, "running mean"),
+            ],
+        ),
+        (
+            "angle of attack [deg]",
+            DEG,
+            vec![curve(
+                "foil[1].angleOfAttack",
+                false,
+                WITH,
+                "angle of attack",
+            )],
+        ),
+    ]
+}
+
 /// The SVG document of the run with the foils `t` and the run without them `bare`.
 pub fn svg(t: &Trajectory, bare: &Trajectory) -> String {
     let panels = panels();
-    let height = TOP + panels.len() as f64 * (PANEL_HEIGHT + GAP) + 20.0;
+    let height = 40 + PANEL_HEIGHT * panels.len() as u32;
     let t_end = t.time.last().copied().unwrap_or(1.0).max(1e-9);
-    let plot_w = WIDTH - LEFT - RIGHT;
-    let mut s = document_start(
-        height,
-        "FoilHull default scenario through the packaged FMU: the core seed's ship and wing, sea condition 5 (time [s])",
-    );
-    for (k, (label, scale, curves)) in panels.iter().enumerate() {
-        let y0 = TOP + k as f64 * (PANEL_HEIGHT + GAP);
-        let mid = y0 + PANEL_HEIGHT / 2.0;
-        panel_frame(&mut s, y0, label);
-        let series: Vec<(&Curve, &Trajectory, Vec<f64>)> = curves
-            .iter()
-            .filter_map(|c| {
-                let run = if c.bare { bare } else { t };
-                run.column(c.name)
-                    .map(|column| (c, run, column.iter().map(|v| v * scale).collect()))
-            })
-            .collect();
-        if series.is_empty() {
-            let _ = writeln!(
-                s,
-                r#"<text x="{}" y="{mid}">not an output of this FMU</text>"#,
-                LEFT + 10.0
-            );
-            continue;
-        }
-        let all: Vec<f64> = series
-            .iter()
-            .flat_map(|(_, _, v)| v.iter().copied())
-            .collect();
-        let limit = axis_limit(&all);
-        let y_of = |v: f64| mid - v / limit * PANEL_HEIGHT / 2.0;
-        y_ticks(&mut s, [limit, 0.0, -limit], y_of);
-        let _ = writeln!(
-            s,
-            r##"<line x1="{LEFT}" y1="{mid}" x2="{}" y2="{mid}" stroke="#ccc"/>"##,
-            LEFT + plot_w
-        );
-        for (curve, run, values) in &series {
-            let points = run
-                .time
+    render(height, |root| {
+        let root = root.titled(
+            "FoilHull default scenario through the packaged FMU: the core seed's ship and wing, sea condition 5",
+            ("sans-serif", 18),
+        )?;
+        for (area, (label, scale, curves)) in
+            root.split_evenly((panels.len(), 1)).iter().zip(&panels)
+        {
+            let series: Vec<(&Curve, Vec<(f64, f64)>)> = curves
                 .iter()
-                .zip(values)
-                .map(|(ti, v)| (LEFT + ti / t_end * plot_w, y_of(*v)));
-            polyline(&mut s, points, curve.colour, 0.8);
+                .filter_map(|c| {
+                    let run = if c.bare { bare } else { t };
+                    let column = run.column(c.name)?;
+                    Some((
+                        c,
+                        run.time
+                            .iter()
+                            .zip(column)
+                            .map(|(ti, v)| (*ti, v * scale))
+                            .collect(),
+                    ))
+                })
+                .collect();
+            let all: Vec<f64> = series
+                .iter()
+                .flat_map(|(_, p)| p.iter().map(|q| q.1))
+                .collect();
+            let (lo, hi) = value_range(&all);
+            let mut chart = ChartBuilder::on(area)
+                .margin(6)
+                .margin_right(24)
+                .x_label_area_size(28)
+                .y_label_area_size(60)
+                .build_cartesian_2d(0.0..t_end, lo..hi)?;
+            chart
+                .configure_mesh()
+                .y_desc(*label)
+                .x_desc("time [s]")
+                .x_label_formatter(&|x| format!("{x:.0}"))
+                .light_line_style(WHITE)
+                .draw()?;
+            if series.is_empty() {
+                chart.draw_series(std::iter::once(Text::new(
+                    "not an output of this FMU",
+                    (0.05 * t_end, 0.0),
+                    ("sans-serif", 14),
+                )))?;
+                continue;
+            }
+            for (c, points) in &series {
+                let style = colour(c.colour).stroke_width(1);
+                for (i, run) in runs(points, None).into_iter().enumerate() {
+                    let drawn = chart.draw_series(LineSeries::new(run, style))?;
+                    if i == 0 {
+                        drawn.label(c.legend).legend(legend_line(colour(c.colour)));
+                    }
+                }
+            }
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperRight)
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK_RGB.mix(0.3))
+                .draw()?;
         }
-        x_ticks(&mut s, y0, (0.0, t_end), (6, 0));
-    }
-    s.push_str("</svg>\n");
-    s
+        Ok(())
+    })
 }
+
+const BLACK_RGB: RGBColor = RGBColor(0, 0, 0);
 
 /// One curve of an x-y chart: its legend, colour and points.
 pub struct Line {
@@ -154,123 +257,54 @@ pub struct Line {
     pub points: Vec<(f64, f64)>,
 }
 
-/// An SVG of x-y panels stacked under a `title`, each with its y label and lines, sharing
-/// the x axis labelled `x_label` (from the first point's x to the last's).
+/// An SVG of x-y panels stacked under a `title`, each with its y label and lines (from 0 up:
+/// amplitudes), sharing the x axis labelled `x_label` (from the first point's x to the last's).
 pub fn chart(title: &str, x_label: &str, panels: &[(&str, Vec<Line>)]) -> String {
-    let height = TOP + panels.len() as f64 * (PANEL_HEIGHT + GAP) + 20.0;
-    let plot_w = WIDTH - LEFT - RIGHT;
+    let height = 40 + PANEL_HEIGHT * panels.len() as u32;
     let xs = panels
         .iter()
         .flat_map(|(_, lines)| lines.iter().flat_map(|l| l.points.iter().map(|p| p.0)));
     let (x0, x1) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
         (a.min(x), b.max(x))
     });
-    let span = (x1 - x0).max(1e-9);
-    let x_of = |x: f64| LEFT + (x - x0) / span * plot_w;
-    let mut s = document_start(height, &format!("{title} ({x_label})"));
-    for (k, (label, lines)) in panels.iter().enumerate() {
-        let y0 = TOP + k as f64 * (PANEL_HEIGHT + GAP);
-        let legend: Vec<String> = lines
-            .iter()
-            .map(|l| format!("{} ({})", l.legend, l.colour_name()))
-            .collect();
-        panel_frame(&mut s, y0, &format!("{label}: {}", legend.join(", ")));
-        let all: Vec<f64> = lines
-            .iter()
-            .flat_map(|l| l.points.iter().map(|p| p.1))
-            .collect();
-        // From 0 up: these are amplitudes.
-        let top = axis_limit(&all);
-        let y_of = |v: f64| y0 + PANEL_HEIGHT - v / top * PANEL_HEIGHT;
-        y_ticks(&mut s, [top, 0.5 * top, 0.0], y_of);
-        for line in lines {
-            let points = line.points.iter().map(|&(x, y)| (x_of(x), y_of(y)));
-            polyline(&mut s, points, line.colour, 1.2);
+    let x1 = if x1 > x0 { x1 } else { x0 + 1.0 };
+    render(height, |root| {
+        let root = root.titled(title, ("sans-serif", 18))?;
+        for (area, (label, lines)) in root.split_evenly((panels.len(), 1)).iter().zip(panels) {
+            let all: Vec<f64> = lines
+                .iter()
+                .flat_map(|l| l.points.iter().map(|p| p.1))
+                .collect();
+            let mut chart = ChartBuilder::on(area)
+                .margin(6)
+                .margin_right(24)
+                .x_label_area_size(30)
+                .y_label_area_size(60)
+                .build_cartesian_2d(x0..x1, 0.0..axis_limit(&all))?;
+            chart
+                .configure_mesh()
+                .x_desc(x_label)
+                .y_desc(*label)
+                .draw()?;
+            for line in lines {
+                let c = colour(line.colour);
+                for (i, run) in runs(&line.points, None).into_iter().enumerate() {
+                    let drawn = chart.draw_series(LineSeries::new(run, c.stroke_width(2)))?;
+                    if i == 0 {
+                        drawn.label(line.legend).legend(legend_line(c));
+                    }
+                }
+            }
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperRight)
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK_RGB.mix(0.3))
+                .draw()?;
         }
-        x_ticks(&mut s, y0, (x0, span), (5, 2));
-    }
-    s.push_str("</svg>\n");
-    s
+        Ok(())
+    })
 }
-
-/// The document's start: the SVG element, a white background and the `title`.
-fn document_start(height: f64, title: &str) -> String {
-    let mut s = String::new();
-    let _ = writeln!(
-        s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH}" height="{height}" font-family="sans-serif" font-size="12">"#
-    );
-    let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
-    let _ = writeln!(
-        s,
-        r#"<text x="{LEFT}" y="18" font-size="14">{title}</text>"#
-    );
-    s
-}
-
-/// A panel's frame from `y0` and its label above it.
-fn panel_frame(s: &mut String, y0: f64, label: &str) {
-    let plot_w = WIDTH - LEFT - RIGHT;
-    let _ = writeln!(
-        s,
-        r##"<rect x="{LEFT}" y="{y0}" width="{plot_w}" height="{PANEL_HEIGHT}" fill="none" stroke="#888"/>"##
-    );
-    let _ = writeln!(s, r#"<text x="{LEFT}" y="{}">{label}</text>"#, y0 - 4.0);
-}
-
-/// The vertical axis' labels at `values`, placed by `y_of`.
-fn y_ticks(s: &mut String, values: [f64; 3], y_of: impl Fn(f64) -> f64) {
-    for v in values {
-        let _ = writeln!(
-            s,
-            r#"<text x="{}" y="{}" text-anchor="end">{v}</text>"#,
-            LEFT - 6.0,
-            y_of(v) + 4.0
-        );
-    }
-}
-
-/// `n` + 1 labels of the horizontal axis from `x0` over `span`, with `decimals`, under the
-/// panel at `y0`.
-fn x_ticks(s: &mut String, y0: f64, (x0, span): (f64, f64), (n, decimals): (usize, usize)) {
-    let plot_w = WIDTH - LEFT - RIGHT;
-    for i in 0..=n {
-        let x = x0 + span * i as f64 / n as f64;
-        let _ = writeln!(
-            s,
-            r#"<text x="{}" y="{}" text-anchor="middle">{x:.decimals$}</text>"#,
-            LEFT + (x - x0) / span * plot_w,
-            y0 + PANEL_HEIGHT + 14.0
-        );
-    }
-}
-
-/// A polyline through the finite points of `points` (SVG coordinates).
-fn polyline(s: &mut String, points: impl Iterator<Item = (f64, f64)>, colour: &str, width: f64) {
-    let mut list = String::new();
-    for (x, y) in points.filter(|(_, y)| y.is_finite()) {
-        let _ = write!(list, "{x:.1},{y:.1} ");
-    }
-    let _ = writeln!(
-        s,
-        r##"<polyline fill="none" stroke="{colour}" stroke-width="{width}" points="{list}"/>"##
-    );
-}
-
-impl Line {
-    fn colour_name(&self) -> &'static str {
-        match self.colour {
-            WITH => "blue",
-            WITHOUT => "red",
-            MEAN => "green",
-            _ => "grey",
-        }
-    }
-}
-
-/// The colours of `chart`'s lines: with the foils, without them.
-pub const WITH_COLOUR: &str = WITH;
-pub const WITHOUT_COLOUR: &str = WITHOUT;
 
 /// How a series of a `grid` panel is drawn.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -281,7 +315,7 @@ pub enum Style {
     Dashed,
     /// An open circle at every point (measurements).
     Markers,
-    /// A polyline with a small filled square at every point.
+    /// A polyline with a dot at every point.
     LineMarkers,
 }
 
@@ -305,244 +339,113 @@ pub struct Panel {
     pub series: Vec<Series>,
 }
 
-/// Colours of the `grid` series beyond `WITH_COLOUR` and `WITHOUT_COLOUR`.
-pub const BLACK: &str = "#222222";
-pub const ORANGE: &str = "#e67e22";
+const GRID_PANEL_HEIGHT: u32 = 280;
 
-const GRID_PANEL_HEIGHT: f64 = 200.0;
-const GRID_TOP: f64 = 40.0;
-const GRID_LEFT: f64 = 60.0;
-const GRID_GAP_X: f64 = 70.0;
-const GRID_GAP_Y: f64 = 80.0;
-
-/// Escapes text for SVG element content.
-fn escape_text(text: &str) -> String {
-    text.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-}
-
-/// About five tidy tick values over [lo, hi].
-fn ticks(lo: f64, hi: f64) -> Vec<f64> {
-    let span = (hi - lo).abs().max(1e-12);
-    let raw = span / 5.0;
-    let decade = 10f64.powf(raw.log10().floor());
-    let step = [1.0, 2.0, 2.5, 5.0, 10.0]
-        .iter()
-        .map(|k| k * decade)
-        .find(|&s| s >= raw)
-        .unwrap_or(10.0 * decade);
-    let first = (lo / step).ceil() as i64;
-    let last = (hi / step + 1e-9).floor() as i64;
-    (first..=last).map(|i| i as f64 * step).collect()
-}
-
-/// A tick label without trailing zeros.
-fn tick_label(v: f64) -> String {
-    if v == 0.0 {
-        return "0".into();
-    }
-    let s = format!("{v:.4}");
-    s.trim_end_matches('0').trim_end_matches('.').to_string()
-}
-
-/// An SVG of panels in `columns` columns under a `title`, each with its own axes, tick
-/// labels, legend and series (lines, dashed lines, markers); points outside a panel's ranges
-/// are clipped to it. `id` prefixes the figure's element ids (unique within a page).
+/// An SVG of panels in `columns` columns under a `title`, each with its own axes, tick labels,
+/// legend and series (lines, dashed lines, markers); points outside a panel's ranges are left
+/// out. `id` names the figure in a drawing error.
 pub fn grid(id: &str, title: &str, columns: usize, panels: &[Panel]) -> String {
     let columns = columns.max(1);
-    let rows = panels.len().div_ceil(columns);
-    let panel_w = (WIDTH - GRID_LEFT - RIGHT - (columns - 1) as f64 * GRID_GAP_X) / columns as f64;
-    let height = GRID_TOP + rows as f64 * (GRID_PANEL_HEIGHT + GRID_GAP_Y);
-    let mut s = String::new();
-    let _ = writeln!(
-        s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH}" height="{height}" viewBox="0 0 {WIDTH} {height}" font-family="sans-serif" font-size="11">"#
-    );
-    let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
-    let _ = writeln!(
-        s,
-        r#"<text x="{GRID_LEFT}" y="18" font-size="13">{}</text>"#,
-        escape_text(title)
-    );
-    for (n, p) in panels.iter().enumerate() {
-        let x0 = GRID_LEFT + (n % columns) as f64 * (panel_w + GRID_GAP_X);
-        let y0 = GRID_TOP + (n / columns) as f64 * (GRID_PANEL_HEIGHT + GRID_GAP_Y);
-        grid_panel(&mut s, p, (x0, y0), panel_w, &format!("{id}-clip{n}"));
-    }
-    s.push_str("</svg>\n");
-    s
+    let rows = panels.len().div_ceil(columns).max(1);
+    let height = 40 + GRID_PANEL_HEIGHT * rows as u32;
+    render(height, |root| {
+        let root = root.titled(title, ("sans-serif", 16))?;
+        for (area, p) in root.split_evenly((rows, columns)).iter().zip(panels) {
+            grid_panel(area, p).map_err(|e| format!("{id}, panel \"{}\": {e}", p.title))?;
+        }
+        Ok(())
+    })
 }
 
-/// One panel of `grid` at its top-left corner `(x0, y0)`, `w` wide.
-fn grid_panel(s: &mut String, p: &Panel, (x0, y0): (f64, f64), w: f64, clip: &str) {
-    let h = GRID_PANEL_HEIGHT;
-    let fx = |x: f64| if p.log_x { x.max(1e-300).log10() } else { x };
-    let (xa, xb) = (fx(p.x_range.0), fx(p.x_range.1));
-    let (ya, yb) = p.y_range;
-    let x_of = |x: f64| x0 + (fx(x) - xa) / (xb - xa) * w;
-    let y_of = |y: f64| y0 + h - (y - ya) / (yb - ya) * h;
-    let _ = writeln!(
-        s,
-        r#"<clipPath id="{clip}"><rect x="{x0}" y="{y0}" width="{w}" height="{h}"/></clipPath>"#
-    );
-    let _ = writeln!(
-        s,
-        r##"<rect x="{x0}" y="{y0}" width="{w}" height="{h}" fill="none" stroke="#888"/>"##
-    );
-    let _ = writeln!(
-        s,
-        r#"<text x="{x0}" y="{}" font-size="12">{}</text>"#,
-        y0 - 6.0,
-        escape_text(&p.title)
-    );
-    let x_ticks: Vec<f64> = if p.log_x {
-        let (a, b) = (xa.floor() as i32, xb.ceil() as i32);
-        (a..=b)
-            .flat_map(|e| [1.0, 2.0, 5.0].map(|m| m * 10f64.powi(e)))
-            .filter(|&v| fx(v) >= xa - 1e-9 && fx(v) <= xb + 1e-9)
-            .collect()
-    } else {
-        ticks(p.x_range.0, p.x_range.1)
-    };
-    for v in x_ticks {
-        let x = x_of(v);
-        let _ = writeln!(
-            s,
-            r##"<line x1="{x:.1}" y1="{y0}" x2="{x:.1}" y2="{}" stroke="#eee"/>"##,
-            y0 + h
-        );
-        let _ = writeln!(
-            s,
-            r#"<text x="{x:.1}" y="{}" text-anchor="middle">{}</text>"#,
-            y0 + h + 13.0,
-            tick_label(v)
-        );
-    }
-    for v in ticks(ya, yb) {
-        let y = y_of(v);
-        let _ = writeln!(
-            s,
-            r##"<line x1="{x0}" y1="{y:.1}" x2="{}" y2="{y:.1}" stroke="#eee"/>"##,
-            x0 + w
-        );
-        let _ = writeln!(
-            s,
-            r#"<text x="{}" y="{:.1}" text-anchor="end">{}</text>"#,
-            x0 - 4.0,
-            y + 4.0,
-            tick_label(v)
-        );
-    }
-    let _ = writeln!(
-        s,
-        r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
-        x0 + w / 2.0,
-        y0 + h + 27.0,
-        escape_text(&p.x_label)
-    );
-    let _ = writeln!(
-        s,
-        r#"<text x="{}" y="{}" text-anchor="middle" transform="rotate(-90 {} {})">{}</text>"#,
-        x0 - 42.0,
-        y0 + h / 2.0,
-        x0 - 42.0,
-        y0 + h / 2.0,
-        escape_text(&p.y_label)
-    );
-    let _ = writeln!(s, r#"<g clip-path="url(#{clip})">"#);
-    for series in &p.series {
-        let pts: Vec<(f64, f64)> = series
+/// The series of one panel, in the panel's coordinates.
+fn draw_grid_series<'a, 'b: 'a, CT>(
+    chart: &mut ChartContext<'a, SVGBackend<'b>, CT>,
+    p: &Panel,
+) -> Result<(), Failure>
+where
+    CT: CoordTranslate<From = (f64, f64)>,
+{
+    let range = Some((p.x_range, p.y_range));
+    for s in &p.series {
+        let c = colour(s.colour);
+        let points: Vec<(f64, f64)> = s
             .points
             .iter()
-            .filter(|(x, y)| x.is_finite() && y.is_finite() && (!p.log_x || *x > 0.0))
-            .map(|&(x, y)| (x_of(x), y_of(y)))
+            .copied()
+            .filter(|q| !p.log_x || q.0 > 0.0)
             .collect();
-        let line = |s: &mut String, dash: &str| {
-            let mut list = String::new();
-            for (x, y) in &pts {
-                let _ = write!(list, "{x:.1},{y:.1} ");
-            }
-            let _ = writeln!(
-                s,
-                r#"<polyline fill="none" stroke="{}" stroke-width="1.4"{dash} points="{list}"/>"#,
-                series.colour
-            );
-        };
-        match series.style {
-            Style::Line => line(s, ""),
-            Style::Dashed => line(s, r#" stroke-dasharray="5,3""#),
-            Style::Markers => {
-                for (x, y) in &pts {
-                    let _ = writeln!(
-                        s,
-                        r#"<circle cx="{x:.1}" cy="{y:.1}" r="3" fill="none" stroke="{}" stroke-width="1.2"/>"#,
-                        series.colour
-                    );
+        for (i, run) in runs(&points, range).into_iter().enumerate() {
+            let first = i == 0;
+            if s.style == Style::Markers {
+                let anno =
+                    chart.draw_series(run.iter().map(|q| Circle::new(*q, 3, c.stroke_width(1))))?;
+                if first {
+                    anno.label(s.legend.clone())
+                        .legend(move |(x, y)| Circle::new((x + 9, y), 3, c.stroke_width(1)));
                 }
+                continue;
             }
-            Style::LineMarkers => {
-                line(s, "");
-                for (x, y) in &pts {
-                    let _ = writeln!(
-                        s,
-                        r#"<rect x="{:.1}" y="{:.1}" width="4" height="4" fill="{}"/>"#,
-                        x - 2.0,
-                        y - 2.0,
-                        series.colour
-                    );
+            let anno = match s.style {
+                Style::Dashed => {
+                    chart.draw_series(DashedLineSeries::new(run, 6, 4, c.stroke_width(2)))?
                 }
+                Style::LineMarkers => {
+                    chart.draw_series(run.iter().map(|q| Circle::new(*q, 2, c.filled())))?;
+                    chart.draw_series(LineSeries::new(run, c.stroke_width(2)))?
+                }
+                _ => chart.draw_series(LineSeries::new(run, c.stroke_width(2)))?,
+            };
+            if first {
+                anno.label(s.legend.clone()).legend(legend_line(c));
             }
         }
     }
-    s.push_str("</g>\n");
-    // Legend, top right inside the panel, on a light background.
-    let longest = p.series.iter().map(|s| s.legend.chars().count()).max();
-    if let Some(chars) = longest {
-        let lw = 6.2 * chars as f64 + 34.0;
-        let _ = writeln!(
-            s,
-            r#"<rect x="{:.1}" y="{}" width="{lw:.1}" height="{}" fill="white" fill-opacity="0.85"/>"#,
-            x0 + w - 4.0 - lw,
-            y0 + 3.0,
-            13.0 * p.series.len() as f64 + 4.0
-        );
+    Ok(())
+}
+
+/// One panel of `grid`.
+fn grid_panel(area: &Area, p: &Panel) -> Result<(), Failure> {
+    let (x_range, y_range) = (p.x_range.0..p.x_range.1, p.y_range.0..p.y_range.1);
+    let mut builder = ChartBuilder::on(area);
+    builder
+        .margin(8)
+        .caption(&p.title, ("sans-serif", 13))
+        .x_label_area_size(32)
+        .y_label_area_size(52);
+    if p.log_x {
+        let mut chart = builder.build_cartesian_2d(x_range.log_scale(), y_range)?;
+        chart
+            .configure_mesh()
+            .x_desc(&p.x_label)
+            .y_desc(&p.y_label)
+            .draw()?;
+        draw_grid_series(&mut chart, p)?;
+        legend(&mut chart, p)
+    } else {
+        let mut chart = builder.build_cartesian_2d(x_range, y_range)?;
+        chart
+            .configure_mesh()
+            .x_desc(&p.x_label)
+            .y_desc(&p.y_label)
+            .draw()?;
+        draw_grid_series(&mut chart, p)?;
+        legend(&mut chart, p)
     }
-    for (i, series) in p.series.iter().enumerate() {
-        let y = y0 + 14.0 + 13.0 * i as f64;
-        let x = x0 + w - 8.0;
-        let _ = writeln!(
-            s,
-            r#"<text x="{}" y="{y}" text-anchor="end" fill="{}">{}</text>"#,
-            x - 22.0,
-            series.colour,
-            escape_text(&series.legend)
-        );
-        match series.style {
-            Style::Markers => {
-                let _ = writeln!(
-                    s,
-                    r#"<circle cx="{}" cy="{}" r="3" fill="none" stroke="{}" stroke-width="1.2"/>"#,
-                    x - 9.0,
-                    y - 4.0,
-                    series.colour
-                );
-            }
-            style => {
-                let dash = if style == Style::Dashed {
-                    r#" stroke-dasharray="5,3""#
-                } else {
-                    ""
-                };
-                let _ = writeln!(
-                    s,
-                    r#"<line x1="{}" y1="{}" x2="{x}" y2="{}" stroke="{}" stroke-width="1.4"{dash}/>"#,
-                    x - 18.0,
-                    y - 4.0,
-                    y - 4.0,
-                    series.colour
-                );
-            }
-        }
+}
+
+/// A panel's legend, top right on a light background.
+fn legend<'a, 'b: 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, SVGBackend<'b>, CT>,
+    p: &Panel,
+) -> Result<(), Failure> {
+    if !p.series.is_empty() {
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK_RGB.mix(0.3))
+            .label_font(("sans-serif", 11))
+            .draw()?;
     }
+    Ok(())
 }
