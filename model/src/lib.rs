@@ -47,6 +47,7 @@ pub mod error;
 pub mod foil;
 pub mod foil_control;
 pub mod foil_linear;
+pub mod foil_reference;
 pub mod free_surface;
 pub mod frequency_domain;
 pub mod hull;

@@ -2,6 +2,7 @@
 //! Wagner and Kuessner step responses, harmonic lift, Garrick's plunge thrust, polar, geometry.
 
 use foilhull_model::foil::*;
+use foilhull_model::foil_reference::{self, harmonic_response, rigid_input, unit_section};
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
@@ -9,34 +10,7 @@ const RHO: f64 = 1025.0;
 
 /// One 2D strip, chord 1 m, pivot at `pivot` chord fraction.
 fn section(pivot: f64, options: FoilOptions) -> Foil {
-    let p = Planform {
-        arrangement: Arrangement::Horizontal,
-        span_m: 1.0,
-        chord_root_m: 1.0,
-        chord_tip_m: 1.0,
-        sweep_rad: 0.0,
-        pivot_fraction: pivot,
-        thickness_ratio: 0.12,
-        strips: 1,
-    };
-    Foil::naca0012(p, options).unwrap()
-}
-
-fn input(u: f64, h: (f64, f64, f64), th: (f64, f64, f64), w_wave: f64) -> FoilInput {
-    FoilInput {
-        speed_m_s: u,
-        pitch_rad: th.0,
-        pitch_rate_rad_s: th.1,
-        pitch_acceleration_rad_s2: th.2,
-        strips: vec![StripInput {
-            normal_displacement_m: h.0,
-            normal_velocity_m_s: h.1,
-            normal_acceleration_m_s2: h.2,
-            wave_velocity_n_m_s: w_wave,
-            submergence_m: f64::INFINITY,
-            ..StripInput::default()
-        }],
-    }
+    unit_section(pivot, options).unwrap()
 }
 
 #[test]
@@ -127,27 +101,7 @@ fn theodorsen_function_check_values() {
 /// Circulatory lift of a 2D strip after a step in the 3/4-chord downwash, normalised by
 /// pi rho U c w0, at reduced times s.
 fn step_response(gust: GustPath, s_values: &[f64]) -> Vec<f64> {
-    let u = 2.0;
-    let w0 = 1e-4 * u;
-    let mut options = FoilOptions::linear_2d(RHO);
-    options.gust_path = gust;
-    let foil = section(0.25, options);
-    let inp = match gust {
-        // Plunging down at w0: downwash w34 = w0.
-        GustPath::Wagner => input(u, (0.0, -w0, 0.0), (0.0, 0.0, 0.0), 0.0),
-        GustPath::Kuessner => input(u, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), w0),
-    };
-    let mut x = foil.initial_state();
-    let mut s_now = 0.0;
-    let mut out = Vec::new();
-    for &s in s_values {
-        let dt = (s - s_now) * 0.5 / u; // c = 1: t = s c/(2U)
-        foil.advance_states(&mut x, &inp, &inp, dt).unwrap();
-        s_now = s;
-        let f = foil.evaluate(&x, &inp).unwrap();
-        out.push(f.lift_n / (PI * RHO * u * 1.0 * w0));
-    }
-    out
+    foil_reference::step_response(RHO, gust, s_values).unwrap()
 }
 
 #[test]
@@ -182,60 +136,15 @@ fn kuessner_step_response_matches_table() {
     }
 }
 
-/// Steady-state harmonic run of a 2D strip: returns (complex lift amplitude per span,
-/// mean thrust, mean input power). Motion h = Re(h0 e^{iwt}), theta = Re(th0 e^{iwt}).
-/// Steady harmonic motion of the linear 2D foil: the lift's complex amplitude and the mean
-/// thrust, input power and wake power over one period (U = 1, c = 1).
+/// The harmonic run's lift phasor, mean thrust, input power and wake power (U = 1, c = 1).
 fn harmonic_run(k: f64, pivot: f64, h0: Complex64, th0: Complex64) -> (Complex64, f64, f64, f64) {
-    let u = 1.0;
-    let b = 0.5;
-    let w = k * u / b;
-    let period = 2.0 * PI / w;
-    let n_per = 400;
-    let dt = period / n_per as f64;
-    let settle = (160.0 / period).ceil() as usize;
-    let foil = section(pivot, FoilOptions::linear_2d(RHO));
-    let motion = |t: f64| {
-        let e = Complex64::from_polar(1.0, w * t);
-        let iw = Complex64::new(0.0, w);
-        let h = (h0 * e, h0 * e * iw, h0 * e * iw * iw);
-        let th = (th0 * e, th0 * e * iw, th0 * e * iw * iw);
-        input(
-            u,
-            (h.0.re, h.1.re, h.2.re),
-            (th.0.re, th.1.re, th.2.re),
-            0.0,
-        )
-    };
-    let mut x = foil.initial_state();
-    let mut t = 0.0;
-    let mut prev = motion(0.0);
-    let (mut lift, mut thrust, mut power, mut wake) = (Complex64::new(0.0, 0.0), 0.0, 0.0, 0.0);
-    for n in 0..(settle + 1) * n_per {
-        let next = motion(t + dt);
-        foil.advance_states(&mut x, &prev, &next, dt).unwrap();
-        t += dt;
-        prev = next;
-        if n >= settle * n_per {
-            let f = foil.evaluate(&x, &prev).unwrap();
-            lift += f.normal_force_n * Complex64::from_polar(1.0, -w * t);
-            thrust += f.thrust_n;
-            power += f.power_input_w;
-            wake += f.wake_power_w;
-        }
-    }
-    let np = n_per as f64;
-    (lift * 2.0 / np, thrust / np, power / np, wake / np)
+    let r = harmonic_response(RHO, k, pivot, h0, th0).unwrap();
+    (r.lift_n, r.thrust_n, r.power_w, r.wake_power_w)
 }
 
 /// Theodorsen's lift per span (h up, theta nose up), with a given C(k).
 fn theodorsen_lift(k: f64, pivot: f64, h0: Complex64, th0: Complex64, c: Complex64) -> Complex64 {
-    let (u, b) = (1.0, 0.5);
-    let a = 2.0 * pivot - 1.0;
-    let iw = Complex64::new(0.0, k * u / b);
-    let nc = PI * RHO * b * b * (-iw * iw * h0 + u * iw * th0 - b * a * iw * iw * th0);
-    let circ = 2.0 * PI * RHO * u * b * c * (-iw * h0 + u * th0 + b * (0.5 - a) * iw * th0);
-    nc + circ
+    foil_reference::theodorsen_lift(RHO, k, pivot, h0, th0, c)
 }
 
 #[test]
@@ -404,7 +313,7 @@ fn a_fully_separated_section_pushes_normal_to_its_chord() {
         let f = foil
             .evaluate(
                 &x,
-                &input(1.0, (0.0, -alpha.tan(), 0.0), (0.0, 0.0, 0.0), 0.0),
+                &rigid_input(1.0, (0.0, -alpha.tan(), 0.0), (0.0, 0.0, 0.0), 0.0),
             )
             .unwrap();
         let q = 0.5 * RHO / alpha.cos().powi(2);
@@ -436,7 +345,7 @@ fn leading_edge_separation_caps_the_suction() {
     let mut x = free.initial_state();
     let motion = |t: f64| {
         let (s, c) = (w * t).sin_cos();
-        input(
+        rigid_input(
             1.0,
             (0.3 * s, 0.3 * w * c, -0.3 * w * w * s),
             (0.0, 0.0, 0.0),
@@ -466,14 +375,17 @@ fn free_surface_factor_and_emergence() {
     let mut options = FoilOptions::linear_2d(RHO);
     options.free_surface = true;
     let foil = section(0.25, options);
-    let mut inp = input(5.0, (0.0, 0.0, 0.0), (0.05, 0.0, 0.0), 0.0);
+    let mut inp = rigid_input(5.0, (0.0, 0.0, 0.0), (0.05, 0.0, 0.0), 0.0);
     inp.strips[0].submergence_m = -0.1;
     let x = foil.initial_state();
     let f = foil.evaluate(&x, &inp).unwrap();
     assert_eq!(f.normal_force_n, 0.0);
     inp.strips[0].submergence_m = 1.0;
     let deep = foil
-        .evaluate(&x, &input(5.0, (0.0, 0.0, 0.0), (0.05, 0.0, 0.0), 0.0))
+        .evaluate(
+            &x,
+            &rigid_input(5.0, (0.0, 0.0, 0.0), (0.05, 0.0, 0.0), 0.0),
+        )
         .unwrap();
     let near = foil.evaluate(&x, &inp).unwrap();
     // The strip's factor is the linear theory's at h/c = 1 and Fn_h = 5/sqrt(g) (the table of
@@ -560,7 +472,7 @@ fn oye_dynamic_stall_relaxes_to_the_static_polar() {
     let foil = section(0.25, options);
     let u = 2.0;
     let alpha = 25f64.to_radians();
-    let inp = input(u, (0.0, 0.0, 0.0), (alpha, 0.0, 0.0), 0.0);
+    let inp = rigid_input(u, (0.0, 0.0, 0.0), (alpha, 0.0, 0.0), 0.0);
     // Steady circulation (lambda_i = A_i w34) with attached flow (f = 1) at t = 0.
     let w34 = u * alpha.sin();
     let mut x = vec![WAGNER_A[0] * w34, WAGNER_A[1] * w34, 1.0];
@@ -600,7 +512,7 @@ fn pitching_through_stall(dynamic_stall: DynamicStall) -> Vec<(f64, f64)> {
     let mk = |t: f64| {
         let (s, c) = (w * t).sin_cos();
         let a = 10f64.to_radians();
-        input(
+        rigid_input(
             u,
             (0.0, 0.0, 0.0),
             (12f64.to_radians() + a * s, a * w * c, -a * w * w * s),
@@ -668,7 +580,7 @@ fn hgm_dynamic_stall_relaxes_to_the_static_polar() {
     };
     let foil = section(0.25, options);
     let (u, alpha) = (2.0, 25f64.to_radians());
-    let inp = input(u, (0.0, 0.0, 0.0), (alpha, 0.0, 0.0), 0.0);
+    let inp = rigid_input(u, (0.0, 0.0, 0.0), (alpha, 0.0, 0.0), 0.0);
     let mut x = foil.initial_state();
     for _ in 0..2000 {
         foil.advance_states(&mut x, &inp, &inp, 0.1).unwrap();

@@ -4,10 +4,8 @@
 
 use super::html::{code, fmt, table, Figure, Section, Summary, Verdict};
 use crate::plot::{self, Panel, Series, Style};
-use foilhull_model::foil::{
-    theodorsen_exact, theodorsen_jones, Arrangement, Foil, FoilInput, FoilOptions, GustPath,
-    Planform, StripInput,
-};
+use foilhull_model::foil::{theodorsen_exact, theodorsen_jones, GustPath};
+use foilhull_model::foil_reference;
 use num_complex::Complex64;
 use std::f64::consts::PI;
 use std::fmt::Write;
@@ -26,121 +24,27 @@ fn err(e: foilhull_model::ModelError) -> String {
     format!("foil check: {e}")
 }
 
-/// One 2D strip, chord 1 m, pivot at `pivot` chord fraction (as model/tests/foil_theory.rs).
-fn section(pivot: f64, options: FoilOptions) -> Res<Foil> {
-    let p = Planform {
-        arrangement: Arrangement::Horizontal,
-        span_m: 1.0,
-        chord_root_m: 1.0,
-        chord_tip_m: 1.0,
-        sweep_rad: 0.0,
-        pivot_fraction: pivot,
-        thickness_ratio: 0.12,
-        strips: 1,
-    };
-    Foil::naca0012(p, options).map_err(err)
-}
-
-fn input(u: f64, h: (f64, f64, f64), th: (f64, f64, f64), w_wave: f64) -> FoilInput {
-    FoilInput {
-        speed_m_s: u,
-        pitch_rad: th.0,
-        pitch_rate_rad_s: th.1,
-        pitch_acceleration_rad_s2: th.2,
-        strips: vec![StripInput {
-            normal_displacement_m: h.0,
-            normal_velocity_m_s: h.1,
-            normal_acceleration_m_s2: h.2,
-            wave_velocity_n_m_s: w_wave,
-            submergence_m: f64::INFINITY,
-            ..StripInput::default()
-        }],
-    }
-}
-
-/// Steady harmonic motion h = Re(h0 e^{iwt}), theta = Re(th0 e^{iwt}) of the linear 2D foil
-/// in the time domain (U = 1, c = 1), after 160 chord lengths: the lift's complex amplitude,
-/// the mean thrust, input power and wake power over the last period.
+/// Steady harmonic plunge and pitch of the linear 2D foil (`foil_reference`, as
+/// model/tests/foil_theory.rs): the lift's complex amplitude, the mean thrust, input power and
+/// wake power.
 fn harmonic_run(
     k: f64,
     pivot: f64,
     h0: Complex64,
     th0: Complex64,
 ) -> Res<(Complex64, f64, f64, f64)> {
-    let u = 1.0;
-    let b = 0.5;
-    let w = k * u / b;
-    let period = 2.0 * PI / w;
-    let n_per = 400;
-    let dt = period / n_per as f64;
-    let settle = (160.0 / period).ceil() as usize;
-    let foil = section(pivot, FoilOptions::linear_2d(RHO))?;
-    let motion = |t: f64| {
-        let e = Complex64::from_polar(1.0, w * t);
-        let iw = Complex64::new(0.0, w);
-        let h = (h0 * e, h0 * e * iw, h0 * e * iw * iw);
-        let th = (th0 * e, th0 * e * iw, th0 * e * iw * iw);
-        input(
-            u,
-            (h.0.re, h.1.re, h.2.re),
-            (th.0.re, th.1.re, th.2.re),
-            0.0,
-        )
-    };
-    let mut x = foil.initial_state();
-    let mut t = 0.0;
-    let mut prev = motion(0.0);
-    let (mut lift, mut thrust, mut power, mut wake) = (Complex64::new(0.0, 0.0), 0.0, 0.0, 0.0);
-    for n in 0..(settle + 1) * n_per {
-        let next = motion(t + dt);
-        foil.advance_states(&mut x, &prev, &next, dt).map_err(err)?;
-        t += dt;
-        prev = next;
-        if n >= settle * n_per {
-            let f = foil.evaluate(&x, &prev).map_err(err)?;
-            lift += f.normal_force_n * Complex64::from_polar(1.0, -w * t);
-            thrust += f.thrust_n;
-            power += f.power_input_w;
-            wake += f.wake_power_w;
-        }
-    }
-    let np = n_per as f64;
-    Ok((lift * 2.0 / np, thrust / np, power / np, wake / np))
+    let r = foil_reference::harmonic_response(RHO, k, pivot, h0, th0).map_err(err)?;
+    Ok((r.lift_n, r.thrust_n, r.power_w, r.wake_power_w))
 }
 
 /// Theodorsen's lift per span (h up, theta nose up) with a given C(k), U = 1, c = 1.
 fn theodorsen_lift(k: f64, pivot: f64, h0: Complex64, th0: Complex64, c: Complex64) -> Complex64 {
-    let (u, b) = (1.0, 0.5);
-    let a = 2.0 * pivot - 1.0;
-    let iw = Complex64::new(0.0, k * u / b);
-    let nc = PI * RHO * b * b * (-iw * iw * h0 + u * iw * th0 - b * a * iw * iw * th0);
-    let circ = 2.0 * PI * RHO * u * b * c * (-iw * h0 + u * th0 + b * (0.5 - a) * iw * th0);
-    nc + circ
+    foil_reference::theodorsen_lift(RHO, k, pivot, h0, th0, c)
 }
 
-/// Circulatory lift after a step in the 3/4-chord downwash (Wagner) or a sharp-edged gust
-/// (Kuessner), over pi rho U c w0, at reduced times `s`.
+/// Wagner's or Kuessner's circulatory step response at reduced times `s`.
 fn step_response(gust: GustPath, s_values: &[f64]) -> Res<Vec<f64>> {
-    let u = 2.0;
-    let w0 = 1e-4 * u;
-    let mut options = FoilOptions::linear_2d(RHO);
-    options.gust_path = gust;
-    let foil = section(0.25, options)?;
-    let inp = match gust {
-        GustPath::Wagner => input(u, (0.0, -w0, 0.0), (0.0, 0.0, 0.0), 0.0),
-        GustPath::Kuessner => input(u, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), w0),
-    };
-    let mut x = foil.initial_state();
-    let mut s_now = 0.0;
-    let mut out = Vec::new();
-    for &s in s_values {
-        let dt = (s - s_now) * 0.5 / u;
-        foil.advance_states(&mut x, &inp, &inp, dt).map_err(err)?;
-        s_now = s;
-        let f = foil.evaluate(&x, &inp).map_err(err)?;
-        out.push(f.lift_n / (PI * RHO * u * w0));
-    }
-    Ok(out)
+    foil_reference::step_response(RHO, gust, s_values).map_err(err)
 }
 
 pub struct Foils {
