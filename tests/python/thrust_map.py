@@ -68,7 +68,7 @@ import threading
 import time
 
 import numpy as np
-from dask.distributed import Client, LocalCluster, WorkerPlugin, as_completed
+from dask.distributed import Client, LocalCluster, as_completed, get_worker
 from fmpy import calloc, extract, free, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import (
@@ -104,6 +104,7 @@ AT_THE_END = ("ship.calmWaterResistance", "ship.meanAddedResistance", "foils.mea
 
 SETTABLE_CAUSALITIES = ("parameter", "input")
 SCHEDULER_TIMEOUT = "10s"  # default wait for a scheduler to answer
+PROGRESS_EVERY = 3.0  # s between progress lines
 
 
 class SweepError(Exception):
@@ -301,24 +302,21 @@ def file_sha256(path):
 # --------------------------------------------------------------------------------------------
 # On the workers: the FMU extracted once per worker, one instance per run
 
-_EXTRACTED = {}  # FMU SHA-256 -> (unzipped directory, model description), in each worker
+_EXTRACTED = {}  # FMU SHA-256 -> (unzipped directory, model description), per worker process
+_EXTRACTING = threading.Lock()
 
 
-class FmuOnWorker(WorkerPlugin):
-    """Carries the FMU's bytes to every worker (those joining later too) and extracts it once
-    into the worker's local directory, for all the worker's runs."""
-
-    def __init__(self, fmu):
-        self.fmu_bytes = pathlib.Path(fmu).read_bytes()
-        self.digest = hashlib.sha256(self.fmu_bytes).hexdigest()
-        self.name = f"foilhull-fmu-{self.digest[:16]}"
-
-    def setup(self, worker):
-        directory = pathlib.Path(worker.local_directory) / self.name
-        fmu_file = directory.with_suffix(".fmu")
-        fmu_file.write_bytes(self.fmu_bytes)
-        extract(str(fmu_file), unzipdir=str(directory))
-        _EXTRACTED[self.digest] = (str(directory), read_model_description(str(directory)))
+def extracted_fmu(fmu_bytes, digest):
+    """The FMU of these bytes, extracted on the first run of this worker process into the
+    worker's local directory: (unzipped directory, model description)."""
+    with _EXTRACTING:
+        if digest not in _EXTRACTED:
+            directory = pathlib.Path(get_worker().local_directory) / f"foilhull-fmu-{digest[:16]}"
+            fmu_file = directory.with_suffix(".fmu")
+            fmu_file.write_bytes(fmu_bytes)
+            extract(str(fmu_file), unzipdir=str(directory))
+            _EXTRACTED[digest] = (str(directory), read_model_description(str(directory)))
+        return _EXTRACTED[digest]
 
 
 _LOG = threading.local()
@@ -350,10 +348,10 @@ def set_values(slave, md_variables, settings):
         setters[var.type]([var.valueReference], [value])
 
 
-def run_fmu(digest, settings, duration, step, startup):
+def run_fmu(fmu_bytes, digest, settings, duration, step, startup):
     """One run in a fresh FMU instance: instantiate, set, initialise, step from 0 to duration;
     returns (samples of SAMPLED from `startup` on as an array, AT_THE_END values, warnings)."""
-    unzipdir, md = _EXTRACTED[digest]
+    unzipdir, md = extracted_fmu(fmu_bytes, digest)
     variables = {v.name: v for v in md.modelVariables}
     sampled = [variables[name].valueReference for name in SAMPLED]
     at_the_end = [variables[name].valueReference for name in AT_THE_END]
@@ -399,18 +397,18 @@ def resistance(end):
     return end["ship.calmWaterResistance"] + end["ship.meanAddedResistance"]
 
 
-def bare_ship_run(digest, settings, duration, step, startup):
+def bare_ship_run(fmu_bytes, digest, settings, duration, step, startup):
     """A bare-ship run (task): its motions, its (zero) thrust, the resistance."""
-    samples, end, warnings = run_fmu(digest, settings, duration, step, startup)
+    samples, end, warnings = run_fmu(fmu_bytes, digest, settings, duration, step, startup)
     thrust = samples[:, SAMPLED.index("foils.totalThrust")]
     return {**motion_statistics(samples), "thrust_mean_N": float(np.mean(thrust)),
             "resistance_N": resistance(end), "fmu_warnings": warnings}
 
 
-def foil_point_run(digest, settings, duration, step, startup, bare):
+def foil_point_run(fmu_bytes, digest, settings, duration, step, startup, bare):
     """A point's run (task): the foils' thrust, its share of the resistance, the motions and
     their reduction against `bare` (its bare ship's statistics)."""
-    samples, end, warnings = run_fmu(digest, settings, duration, step, startup)
+    samples, end, warnings = run_fmu(fmu_bytes, digest, settings, duration, step, startup)
     motions = motion_statistics(samples)
     thrust = float(np.mean(samples[:, SAMPLED.index("foils.totalThrust")]))
     total_resistance = resistance(end)
@@ -541,7 +539,8 @@ class SweepReport:
 
 
 class Progress:
-    """A line on `stream` at most every second: runs done of the total, rate, ETA."""
+    """A line on `stream` every PROGRESS_EVERY seconds at most: runs done of the total, rate,
+    ETA."""
 
     def __init__(self, total, stream):
         self.total, self.stream = total, stream
@@ -552,7 +551,7 @@ class Progress:
         self.done[kind] += 1
         now = time.monotonic()
         count = sum(self.done.values())
-        if now - self.last >= 1.0 or count == self.total:
+        if now - self.last >= PROGRESS_EVERY or count == self.total:
             self.last = now
             rate = count / max(now - self.start, 1e-9)
             eta = (self.total - count) / rate
@@ -562,14 +561,19 @@ class Progress:
 
 
 def connect(stack, scheduler, workers, timeout):
-    """A Client: of the scheduler at `scheduler` (waiting `timeout` for it), else of a
-    LocalCluster of `workers` processes with one thread each. SweepError when the scheduler
-    cannot be reached."""
+    """A Client: of the scheduler at `scheduler` (waiting `timeout` for it and for a worker),
+    else of a LocalCluster of `workers` processes with one thread each. SweepError when the
+    scheduler cannot be reached or has no worker."""
     if scheduler:
         try:
-            return stack.enter_context(Client(scheduler, timeout=timeout))
+            client = stack.enter_context(Client(scheduler, timeout=timeout))
         except (OSError, TimeoutError) as error:
             raise SweepError(f"cannot reach the Dask scheduler at {scheduler}: {error}") from None
+        try:
+            client.wait_for_workers(1, timeout=timeout)
+        except TimeoutError:
+            raise SweepError(f"the Dask scheduler at {scheduler} has no worker (waited {timeout})") from None
+        return client
     if workers < 1:
         raise SweepError(f"workers = {workers}: at least 1 is needed")
     cluster = stack.enter_context(LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
@@ -599,7 +603,8 @@ def run_sweep(sweep, out_dir, workers=2, scheduler=None, progress=sys.stderr,
     if points or bare_points:
         with contextlib.ExitStack() as stack:
             client = connect(stack, scheduler, workers, scheduler_timeout)
-            failures = compute(client, sweep, points, bare_points, points_table, bare_table, progress)
+            failures = compute(client, sweep, points, bare_points, points_table, bare_table, progress,
+                               remote=bool(scheduler))
     points_table.close()
     bare_table.close()
     if failures:
@@ -611,13 +616,16 @@ def run_sweep(sweep, out_dir, workers=2, scheduler=None, progress=sys.stderr,
                        time.monotonic() - started, figures)
 
 
-def compute(client, sweep, points, bare_points, points_table, bare_table, progress):
+def compute(client, sweep, points, bare_points, points_table, bare_table, progress, remote):
     """Submit the bare runs, then the points (each after its bare run, or with its bare row
-    from the CSV), and write each result as it comes; returns the failures' messages."""
-    client.upload_file(__file__)  # the workers of a real cluster import this module from it
-    plugin = FmuOnWorker(sweep.fmu)
-    client.register_plugin(plugin)
-    run = (plugin.digest,)
+    from the CSV), and write each result as it comes; returns the failures' messages. The
+    FMU's bytes go once to each worker (scattered); the workers of a `remote` cluster get this
+    module's file too (a LocalCluster's import it from the client's sys.path: uploading would
+    also reload it in the client's process, where its scheduler runs)."""
+    if remote:
+        client.upload_file(__file__)
+    fmu_bytes = sweep.fmu.read_bytes()
+    run = (client.scatter(fmu_bytes, broadcast=True), hashlib.sha256(fmu_bytes).hexdigest())
     bare_of = {}
     kinds = {}
     for i, (key, point) in enumerate(bare_points.items()):
