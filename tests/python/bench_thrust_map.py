@@ -25,15 +25,17 @@ def main():
     runs = len(sweep.points()) + len({tuple(p[n] for n in sweep.bare_axes()) for p in sweep.points()})
     print(f"thrust map on a LocalCluster: {len(sweep.points())} points + bare ships = {runs} FMU runs "
           f"of {sweep.duration:g} s at {sweep.step:g} s, on {os.cpu_count()} cores")
-    print("workers  wall (s)  runs/s")
+    print("workers  wall (s)  runs/s  load average before, after (other work shares the cores)")
     walls, tables = {}, {}
     with tempfile.TemporaryDirectory() as tmp:
         for workers in (1, 2):
+            load_before = os.getloadavg()[0]
             out = pathlib.Path(tmp) / f"workers-{workers}"
             report = run_sweep(sweep, out, workers=workers, progress=io.StringIO())
             walls[workers] = report.wall_time
             tables[workers] = [(out / name).read_text() for name in (POINTS_CSV, BARE_CSV)]
-            print(f"{workers:7d} {report.wall_time:9.1f} {runs / report.wall_time:7.2f}")
+            print(f"{workers:7d} {report.wall_time:9.1f} {runs / report.wall_time:7.2f}"
+                  f"  {load_before:.2f}, {os.getloadavg()[0]:.2f}")
     print(f"speed-up of 2 workers over 1: {walls[1] / walls[2]:.2f}; "
           f"same CSVs: {'yes' if tables[1] == tables[2] else 'NO'}")
 

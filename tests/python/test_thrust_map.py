@@ -261,6 +261,17 @@ def test_a_point_the_fmu_refuses_is_reported_with_the_fmus_reason(fmu, tmp_path)
     assert complete_rows(tmp_path / "map" / "thrust_map.csv") == []
 
 
+def test_a_sea_without_waves_leaves_no_motion_to_reduce(fmu, tmp_path):
+    # Hs = 0: the bare ship lies still, so the reductions are undefined (nan), not a division
+    # by zero; the foil in calm water at speed only drags.
+    run_sweep(short_sweep(fmu, {"hs": "0", "tp": "9", "speed": "5.45", "w": "0"}), tmp_path, workers=2)
+    (bare,) = complete_rows(tmp_path / "bare_ship.csv")
+    (point,) = complete_rows(tmp_path / "thrust_map.csv")
+    assert float(bare["heave_rms_m"]) == 0.0 and float(bare["pitch_rms_deg"]) == 0.0
+    assert point["heave_reduction"] == point["pitch_reduction"] == "nan"
+    assert float(point["thrust_mean_N"]) < 0.0 and float(point["thrust_share"]) < 0.0
+
+
 def test_a_sweep_with_other_settings_does_not_resume_in_the_same_directory(fmu, tmp_path):
     grid = {"hs": "1", "tp": "9", "speed": "4", "w": "0"}
     thrust_map.check_settings(tmp_path, short_sweep(fmu, grid))

@@ -34,7 +34,8 @@ Written to DIR:
                        start-up ramp included)
       heave_rms_m, pitch_rms_deg   rms about their mean over the window (the oscillation; the
                        foils' mean lift moves the mean position)
-      heave_reduction, pitch_reduction   1 - rms / the bare ship's rms (> 0: the foils damp it)
+      heave_reduction, pitch_reduction   1 - rms / the bare ship's rms (> 0: the foils damp it;
+                       nan where the bare ship does not move)
       foil1_aoa_mean_abs_deg, foil1_aoa_max_abs_deg   |foil[1].angleOfAttack|, mean and max
       foil1_actuation_power_mean_W   mean of foil[1].actuationPower
       fmu_warnings     the FMU's warnings of the run (e.g. a sea too steep), " | " between them
@@ -358,7 +359,10 @@ def run_fmu(fmu_bytes, digest, settings, duration, step, startup):
     _LOG.messages = []
     slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
                       modelIdentifier=md.coSimulation.modelIdentifier, instanceName="foilhull")
-    slave.instantiate(callbacks=fmi_callbacks())
+    try:
+        slave.instantiate(callbacks=fmi_callbacks())
+    except Exception as error:  # FMPy's for a NULL instance
+        raise PointRefused(f"FoilHull did not instantiate: {fmu_errors() or error}") from None
     try:
         slave.setupExperiment(startTime=0.0, stopTime=duration)
         slave.enterInitializationMode()
@@ -372,12 +376,16 @@ def run_fmu(fmu_bytes, digest, settings, duration, step, startup):
         end = dict(zip(AT_THE_END, slave.getReal(at_the_end)))
         slave.terminate()
     except FMICallException as error:
-        log = "; ".join(m for (status, m) in _LOG.messages if status >= 3) or str(error)
-        raise PointRefused(f"FoilHull refused {describe(settings)}: {log}") from None
+        raise PointRefused(f"FoilHull refused {describe(settings)}: {fmu_errors() or error}") from None
     finally:
         slave.freeInstance()
     warnings = " | ".join(m.replace("\n", " ") for (status, m) in _LOG.messages if status == 1)
     return np.array(samples), end, warnings
+
+
+def fmu_errors():
+    """The FMU's error messages (status Error or Fatal) of the current run, "; " between them."""
+    return "; ".join(m for (status, m) in _LOG.messages if status >= 3)
 
 
 def describe(settings):
@@ -395,6 +403,12 @@ def motion_statistics(samples):
 def resistance(end):
     """The mean total resistance [N] of foils.meanThrustShare's definition."""
     return end["ship.calmWaterResistance"] + end["ship.meanAddedResistance"]
+
+
+def reduction(rms, bare_rms):
+    """1 - rms / bare_rms: the share of the bare ship's motion the foils take away; NaN where
+    the bare ship does not move (Hs = 0, calm water: nothing to reduce)."""
+    return 1.0 - rms / bare_rms if bare_rms != 0.0 else math.nan
 
 
 def bare_ship_run(fmu_bytes, digest, settings, duration, step, startup):
@@ -419,8 +433,8 @@ def foil_point_run(fmu_bytes, digest, settings, duration, step, startup, bare):
         "thrust_share": thrust / total_resistance if total_resistance != 0.0 else 0.0,
         "fmu_meanThrustShare": end["foils.meanThrustShare"],
         **motions,
-        "heave_reduction": 1.0 - motions["heave_rms_m"] / bare["heave_rms_m"],
-        "pitch_reduction": 1.0 - motions["pitch_rms_deg"] / bare["pitch_rms_deg"],
+        "heave_reduction": reduction(motions["heave_rms_m"], bare["heave_rms_m"]),
+        "pitch_reduction": reduction(motions["pitch_rms_deg"], bare["pitch_rms_deg"]),
         "foil1_aoa_mean_abs_deg": float(np.mean(aoa)),
         "foil1_aoa_max_abs_deg": float(np.max(aoa)),
         "foil1_actuation_power_mean_W": float(np.mean(samples[:, SAMPLED.index("foil[1].actuationPower")])),
@@ -574,8 +588,6 @@ def connect(stack, scheduler, workers, timeout):
         except TimeoutError:
             raise SweepError(f"the Dask scheduler at {scheduler} has no worker (waited {timeout})") from None
         return client
-    if workers < 1:
-        raise SweepError(f"workers = {workers}: at least 1 is needed")
     cluster = stack.enter_context(LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                                                dashboard_address=None))
     return stack.enter_context(Client(cluster))
@@ -587,6 +599,8 @@ def run_sweep(sweep, out_dir, workers=2, scheduler=None, progress=sys.stderr,
     then sort the CSVs and draw the heat maps. Returns a SweepReport; raises SweepError for a
     sweep that cannot start or a run the FMU refused (after the others finished)."""
     started = time.monotonic()
+    if not scheduler and workers < 1:
+        raise SweepError(f"workers = {workers}: at least 1 is needed")
     out_dir = pathlib.Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     check_settings(out_dir, sweep)
@@ -717,7 +731,7 @@ def draw_map(rows, column, title, caption, settings, path):
     hs, tp = distinct(rows, "wave.Hs"), distinct(rows, "wave.Tp")
     cells = {(float(r["ship.speed"]), float(r["foil[1].w"]), float(r["wave.Hs"]), float(r["wave.Tp"])):
              100.0 * float(r[column]) for r in rows}
-    extent = max([abs(v) for v in cells.values()] + [1e-9])
+    extent = max([abs(v) for v in cells.values() if math.isfinite(v)] + [1e-9])
     norm = TwoSlopeNorm(vcenter=0.0, vmin=-extent, vmax=extent)
     figure, axes = plt.subplots(len(speeds), len(ws), squeeze=False, sharex=True, sharey=True,
                                 figsize=(2.6 * len(ws) + 1.6, 2.3 * len(speeds) + 1.2), layout="constrained")
