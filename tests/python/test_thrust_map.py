@@ -111,10 +111,16 @@ def test_an_interrupted_225_point_sweep_resumes_to_the_whole_map(fmu, tmp_path):
     assert sorted(p.name for p in report.figures) == ["heave_reduction.png", "pitch_reduction.png", "thrust_share.png"]
 
     # A row written before the kill and one of the resume equal an uninterrupted sweep's: the
-    # two points (Hs 1 and 2, the rest alike) of the first pair that the kill split.
-    pair = min((k, (2.0,) + k[1:]) for k in before if k[0] == 1.0 and (2.0,) + k[1:] not in before)
+    # two points (two Hs, the rest alike) of the first pair that the kill split.
+    hs_values = sorted({k[0] for k in grid_keys(GRID)})
+    pair = min(
+        tuple(sorted((k, (h,) + k[1:])))
+        for k in before
+        for h in hs_values
+        if (h,) + k[1:] not in before
+    )
     reference = tmp_path / "reference"
-    grid = {"hs": "1,2", **single_point_grid(pair[0][1:])}
+    grid = {"hs": f"{pair[0][0]!r},{pair[1][0]!r}", **single_point_grid(pair[0][1:])}
     run_sweep(short_sweep(fmu, grid), reference, workers=2)
     rows = {key_of(r): r for r in complete_rows(reference / "thrust_map.csv")}
     assert list(rows) == list(pair) and all(rows[k] == points[k] for k in pair)

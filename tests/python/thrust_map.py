@@ -1,6 +1,7 @@
 """Thrust maps of FoilHull on Dask (issue 12): a sweep of Hs x Tp x speed x w, and of any other
-FoilHull parameter by its FMU variable name, one FMU instance per task, on a
-`dask.distributed` LocalCluster or on a running scheduler.
+FoilHull parameter by its FMU variable name, one FMU run per task (each from the state right
+after instantiation: a new instance or, on the same worker thread, the last one after
+fmi2Reset), on a `dask.distributed` LocalCluster or on a running scheduler.
 
     python tests/python/thrust_map.py --fmu target/fmu/FoilHull.fmu --out DIR \
         [--workers 2 | --scheduler tcp://host:8786] \
@@ -271,6 +272,12 @@ def run_length(duration, step, startup):
     return float(duration), float(step)
 
 
+def hull_order(point):
+    """A point's values of the axes that change the ship's hydrodynamics (neither the sea,
+    wave.*, nor a foil's, foil[i].*), for ordering the runs."""
+    return tuple(v for name, v in point.items() if not name.startswith("wave.") and not is_foil_parameter(name))
+
+
 def point_settings(sweep, point):
     """The FMU settings of a point: the base scenario, the fixed ones, the point's values."""
     return {**BASE_SCENARIO, **sweep.fixed, **point}
@@ -349,20 +356,42 @@ def set_values(slave, md_variables, settings):
         setters[var.type]([var.valueReference], [value])
 
 
-def run_fmu(fmu_bytes, digest, settings, duration, step, startup):
-    """One run in a fresh FMU instance: instantiate, set, initialise, step from 0 to duration;
-    returns (samples of SAMPLED from `startup` on as an array, AT_THE_END values, warnings)."""
-    unzipdir, md = extracted_fmu(fmu_bytes, digest)
-    variables = {v.name: v for v in md.modelVariables}
-    sampled = [variables[name].valueReference for name in SAMPLED]
-    at_the_end = [variables[name].valueReference for name in AT_THE_END]
-    _LOG.messages = []
+_INSTANCES = threading.local()  # per worker thread: FMU SHA-256 -> its FoilHull instance
+
+
+def fresh_instance(unzipdir, md, digest):
+    """A FoilHull instance in the state right after instantiation: the thread's previous one
+    after fmi2Reset (FMI 2.0: back to the state after fmi2Instantiate, start values), or a new
+    one. Reset keeps what the instance built last, so a run on the same hull at the same speed
+    skips its strip theory and radiation fit (1.2 of 1.3 s); its results equal a new
+    instance's bit for bit (test_thrust_map.py checks a resumed sweep against an uninterrupted
+    one, whose runs land on other instances)."""
+    cache = getattr(_INSTANCES, "by_digest", None)
+    if cache is None:
+        cache = _INSTANCES.by_digest = {}
+    slave = cache.pop(digest, None)
+    if slave is not None:
+        slave.reset()
+        return slave
     slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
                       modelIdentifier=md.coSimulation.modelIdentifier, instanceName="foilhull")
     try:
         slave.instantiate(callbacks=fmi_callbacks())
     except Exception as error:  # FMPy's for a NULL instance
         raise PointRefused(f"FoilHull did not instantiate: {fmu_errors() or error}") from None
+    return slave
+
+
+def run_fmu(fmu_bytes, digest, settings, duration, step, startup):
+    """One run from an instance's initial state (`fresh_instance`): set, initialise, step from
+    0 to duration; returns (samples of SAMPLED from `startup` on as an array, AT_THE_END
+    values, warnings). An instance that refused a call is freed, never reused."""
+    unzipdir, md = extracted_fmu(fmu_bytes, digest)
+    variables = {v.name: v for v in md.modelVariables}
+    sampled = [variables[name].valueReference for name in SAMPLED]
+    at_the_end = [variables[name].valueReference for name in AT_THE_END]
+    _LOG.messages = []
+    slave = fresh_instance(unzipdir, md, digest)
     try:
         slave.setupExperiment(startTime=0.0, stopTime=duration)
         slave.enterInitializationMode()
@@ -376,9 +405,12 @@ def run_fmu(fmu_bytes, digest, settings, duration, step, startup):
         end = dict(zip(AT_THE_END, slave.getReal(at_the_end)))
         slave.terminate()
     except FMICallException as error:
-        raise PointRefused(f"FoilHull refused {describe(settings)}: {fmu_errors() or error}") from None
-    finally:
         slave.freeInstance()
+        raise PointRefused(f"FoilHull refused {describe(settings)}: {fmu_errors() or error}") from None
+    except BaseException:
+        slave.freeInstance()
+        raise
+    _INSTANCES.by_digest[digest] = slave
     warnings = " | ".join(m.replace("\n", " ") for (status, m) in _LOG.messages if status == 1)
     return np.array(samples), end, warnings
 
@@ -642,6 +674,10 @@ def compute(client, sweep, points, bare_points, points_table, bare_table, progre
     run = (client.scatter(fmu_bytes, broadcast=True), hashlib.sha256(fmu_bytes).hexdigest())
     bare_of = {}
     kinds = {}
+    # Runs on the same hull at the same speed follow each other, so that a worker's reset
+    # instance finds that hull's hydrodynamics in its last build (`fresh_instance`).
+    bare_points = dict(sorted(bare_points.items(), key=lambda item: hull_order(item[1])))
+    points = sorted(points, key=hull_order)
     for i, (key, point) in enumerate(bare_points.items()):
         settings = bare_settings(sweep, point)
         future = client.submit(bare_ship_run, *run, settings, sweep.duration, sweep.step,
