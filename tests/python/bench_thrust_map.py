@@ -1,9 +1,10 @@
 """Benchmark (not a test): wall time of the tests' thrust-map sweep (test_thrust_map.py: 5 x 5 x 3
 x 3 points of Hs x Tp x speed x w in 25 s runs at 0.1 s, and their 75 bare ships, 300 FMU
 runs) on a LocalCluster of 1 worker and of 2 workers (one thread each), the speed-up of 2 over
-1, and a check that both wrote the same CSVs. Each run costs about the FMU's initialisation
-(building the ship's hydrodynamics, about 1.2 s), so the sweep is embarrassingly parallel:
-the speed-up is bounded by the cores free for the workers.
+1, and a check that both wrote the same CSVs. A run costs about its initialisation: 1.2 s on a
+worker's first run at a speed (strip theory and radiation fit), 0.2-0.4 s on a reset instance
+at the same speed (the sea and the added resistance), against 0.03 s of stepping; the runs are
+independent, so the speed-up is bounded by the cores free for the workers.
 
     tests/.venv/bin/python tests/python/bench_thrust_map.py [path/to/FoilHull.fmu]
 """
