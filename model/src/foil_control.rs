@@ -232,10 +232,6 @@ impl FoilController {
         })
     }
 
-    pub fn settings(&self) -> &ControllerSettings {
-        &self.settings
-    }
-
     /// The commands from the measurements at the start, with the filter at its target (no
     /// transient at t = 0).
     pub fn start(&mut self, m: &Measurements) -> Result<[WingCommand; CONTROLLED_WINGS]> {
