@@ -10,8 +10,8 @@
 use std::sync::LazyLock;
 
 use crate::table::{
-    unit_definition, Causality, Initial, Start, UnitDefinition, VarType, Variability, Variable,
-    MAX_FOIL_PITCH_RAD,
+    param, unit_definition, Causality, Initial, Start, UnitDefinition, VarType, Variability,
+    Variable, MAX_FOIL_PITCH_RAD,
 };
 use crate::xml::{description_xml, description_xml_without_guid, FmuSpec};
 
@@ -67,6 +67,7 @@ pub enum ControllerKey {
 
 const DEG: Option<&str> = Some("deg");
 
+/// A controller parameter: `table::param` with its range as one optional pair.
 #[allow(clippy::too_many_arguments)]
 fn parameter(
     name: &'static str,
@@ -78,27 +79,18 @@ fn parameter(
     range: Option<(f64, f64)>,
     description: &'static str,
 ) -> Variable<ControllerKey> {
-    let var_type = match start {
-        Start::Real(_) => VarType::Real,
-        Start::Integer(_) => VarType::Integer,
-        Start::Boolean(_) => VarType::Boolean,
-        Start::String(_) => VarType::String,
-    };
-    Variable {
+    let (min, max) = (range.map(|r| r.0), range.map(|r| r.1));
+    param(
         name,
-        value_reference: vr,
-        var_type,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: None,
+        vr,
+        key,
+        start,
         unit,
         display_unit,
-        start: Some(start),
-        min: range.map(|r| r.0),
-        max: range.map(|r| r.1),
+        min,
+        max,
         description,
-        key,
-    }
+    )
 }
 
 fn leak(s: String) -> &'static str {

@@ -10,8 +10,9 @@ use crate::xml::{
     DEFAULT_STEP_SIZE_S, DEFAULT_STOP_TIME_S, MODEL_IDENTIFIER,
 };
 
-/// Escapes text for HTML element content and attribute values.
-fn escape(text: &str) -> String {
+/// Escapes text for HTML element content and attribute values (also the validation
+/// dossier's).
+pub fn escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for c in text.chars() {
         match c {

@@ -29,7 +29,7 @@ pub use controller::{
     CONTROLLER_STEP_SIZE_S, CONTROLLER_WINGS,
 };
 pub use guid::{fnv1a_128, fnv1a_128_of, guid, guid_of, uuid_text, SOURCE_FINGERPRINT};
-pub use html::documentation_html;
+pub use html::{documentation_html, escape as escape_html};
 pub use osp::{osp_model_description_xml, OSP_NAMESPACE};
 pub use system::{
     osp_system_structure_xml, system_connections, CONTROLLER_INSTANCE, OSP_SYSTEM_NAMESPACE,

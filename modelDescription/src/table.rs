@@ -238,18 +238,19 @@ pub struct Variable<K = Key> {
     pub key: K,
 }
 
+/// A fixed parameter (the type from its start value), for either FMU's table.
 #[allow(clippy::too_many_arguments)]
-const fn param(
+pub(crate) const fn param<K>(
     name: &'static str,
     vr: u32,
-    key: Key,
+    key: K,
     start: Start,
     unit: Option<&'static str>,
     display_unit: Option<&'static str>,
     min: Option<f64>,
     max: Option<f64>,
     description: &'static str,
-) -> Variable {
+) -> Variable<K> {
     let var_type = match start {
         Start::Real(_) => VarType::Real,
         Start::Integer(_) => VarType::Integer,

@@ -4,21 +4,8 @@
 
 use std::fmt::Write;
 
-/// Escapes text for element content and attribute values.
-pub fn esc(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
-            _ => out.push(c),
-        }
-    }
-    out
-}
+/// Escapes text for element content and attribute values (documentation/index.html's).
+pub use foilhull_model_description::escape_html as esc;
 
 /// `text` as inline code.
 pub fn code(text: &str) -> String {
