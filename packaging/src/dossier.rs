@@ -29,20 +29,19 @@ padding:0 2px}figure{margin:1em 0}figcaption{font-size:0.9em;color:#444}svg{max-
 height:auto}.ok{color:#1a7f37}.bad{color:#b42318}.part{color:#9a6700}.rec{color:#555;\
 font-style:italic}.note{background:#fff8e1;padding:0.5em}";
 
-/// Computes the page, writes it to `out_dir/validation.html` and adds it to the FMU at
-/// `fmu_path` as `documentation/validation.html`.
-pub fn write(fmu_path: &Path, out_dir: &Path) -> Result<(), String> {
+/// Computes the page and writes it to `out_dir/validation.html`; returns it for the FMU's
+/// `ENTRY`.
+pub fn write(out_dir: &Path) -> Result<String, String> {
     let started = Instant::now();
     let page = page()?;
     let file = out_dir.join("validation.html");
     std::fs::write(&file, &page).map_err(|e| format!("{}: {e}", file.display()))?;
-    crate::zipfmu::append(fmu_path, ENTRY, page.as_bytes())?;
     println!(
-        "wrote {} and {ENTRY} in the FMU ({:.1} s)",
+        "wrote {} ({ENTRY} in the FMU; {:.1} s)",
         file.display(),
         started.elapsed().as_secs_f64()
     );
-    Ok(())
+    Ok(page)
 }
 
 /// The commit of the working tree, if it is a git checkout ("modified" when it has changes).

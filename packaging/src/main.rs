@@ -40,8 +40,8 @@ fn run() -> Result<(), String> {
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let fmu_path = paths::packaged_fmu();
     let database = paths::workspace_root().join("model/tests/data/wamit/default_ship");
-    zipfmu::write_fmu(&fmu_path, &so, &database)?;
-    dossier::write(&fmu_path, &out_dir)?;
+    let validation = dossier::write(&out_dir)?;
+    zipfmu::write_fmu(&fmu_path, &so, &database, &validation)?;
     let osp = out_dir.join(format!("{}_OspModelDescription.xml", md::MODEL_IDENTIFIER));
     std::fs::write(&osp, md::osp_model_description_xml())
         .map_err(|e| format!("{}: {e}", osp.display()))?;

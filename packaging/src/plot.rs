@@ -229,20 +229,9 @@ pub fn svg(t: &Trajectory, bare: &Trajectory) -> String {
                 continue;
             }
             for (c, points) in &series {
-                let style = colour(c.colour).stroke_width(1);
-                for (i, run) in runs(points, None).into_iter().enumerate() {
-                    let drawn = chart.draw_series(LineSeries::new(run, style))?;
-                    if i == 0 {
-                        drawn.label(c.legend).legend(legend_line(colour(c.colour)));
-                    }
-                }
+                draw_line(&mut chart, points, None, (colour(c.colour), 1), c.legend)?;
             }
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperRight)
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK_RGB.mix(0.3))
-                .draw()?;
+            draw_legend(&mut chart, None)?;
         }
         Ok(())
     })
@@ -287,20 +276,15 @@ pub fn chart(title: &str, x_label: &str, panels: &[(&str, Vec<Line>)]) -> String
                 .y_desc(*label)
                 .draw()?;
             for line in lines {
-                let c = colour(line.colour);
-                for (i, run) in runs(&line.points, None).into_iter().enumerate() {
-                    let drawn = chart.draw_series(LineSeries::new(run, c.stroke_width(2)))?;
-                    if i == 0 {
-                        drawn.label(line.legend).legend(legend_line(c));
-                    }
-                }
+                draw_line(
+                    &mut chart,
+                    &line.points,
+                    None,
+                    (colour(line.colour), 2),
+                    line.legend,
+                )?;
             }
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperRight)
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK_RGB.mix(0.3))
-                .draw()?;
+            draw_legend(&mut chart, None)?;
         }
         Ok(())
     })
@@ -433,19 +417,49 @@ fn grid_panel(area: &Area, p: &Panel) -> Result<(), Failure> {
     }
 }
 
-/// A panel's legend, top right on a light background.
+/// A panel's legend, top right on a light background (`grid` panels with a smaller font).
 fn legend<'a, 'b: 'a, CT: CoordTranslate>(
     chart: &mut ChartContext<'a, SVGBackend<'b>, CT>,
     p: &Panel,
 ) -> Result<(), Failure> {
-    if !p.series.is_empty() {
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK_RGB.mix(0.3))
-            .label_font(("sans-serif", 11))
-            .draw()?;
+    if p.series.is_empty() {
+        return Ok(());
+    }
+    draw_legend(chart, Some(11))
+}
+
+/// The series' labels, top right on a light background, in `font_size` (plotters' default
+/// when None).
+fn draw_legend<'a, 'b: 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, SVGBackend<'b>, CT>,
+    font_size: Option<u32>,
+) -> Result<(), Failure> {
+    let mut labels = chart.configure_series_labels();
+    labels
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK_RGB.mix(0.3));
+    if let Some(size) = font_size {
+        labels.label_font(("sans-serif", size));
+    }
+    labels.draw()?;
+    Ok(())
+}
+
+/// A polyline of `(colour, width)` through each run of `points` (`runs`, clipped to `range`),
+/// labelled `legend` once.
+fn draw_line<'a, 'b: 'a, CT: CoordTranslate<From = (f64, f64)>>(
+    chart: &mut ChartContext<'a, SVGBackend<'b>, CT>,
+    points: &[(f64, f64)],
+    range: Option<((f64, f64), (f64, f64))>,
+    (c, width): (RGBColor, u32),
+    legend: &str,
+) -> Result<(), Failure> {
+    for (i, run) in runs(points, range).into_iter().enumerate() {
+        let drawn = chart.draw_series(LineSeries::new(run, c.stroke_width(width)))?;
+        if i == 0 {
+            drawn.label(legend).legend(legend_line(c));
+        }
     }
     Ok(())
 }

@@ -27,105 +27,93 @@ fn zip_err(e: impl std::fmt::Display) -> String {
     format!("writing the FMU archive: {e}")
 }
 
-/// Assembles the FMU at `fmu_path` (written to a temporary name, then renamed).
-pub fn write_fmu(fmu_path: &Path, so: &Path, database: &Path) -> Result<(), String> {
-    let partial = fmu_path.with_extension("fmu.partial");
+fn read(path: &Path) -> Result<Vec<u8>, String> {
+    std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// One file of an archive: its name, bytes, and whether it is a shared library (mode 0755,
+/// else 0644).
+struct Entry {
+    name: String,
+    bytes: Vec<u8>,
+    library: bool,
+}
+
+impl Entry {
+    fn text(name: &str, bytes: impl Into<Vec<u8>>) -> Self {
+        Self {
+            name: name.to_string(),
+            bytes: bytes.into(),
+            library: false,
+        }
+    }
+
+    fn library(identifier: &str, so: &Path) -> Result<Self, String> {
+        Ok(Self {
+            name: format!("binaries/linux64/{identifier}.so"),
+            bytes: read(so)?,
+            library: true,
+        })
+    }
+}
+
+/// Writes `entries` deflated to the archive at `path` (to a temporary name, then renamed).
+fn write_archive(path: &Path, entries: &[Entry]) -> Result<(), String> {
+    let partial = path.with_extension("fmu.partial");
     let file =
         std::fs::File::create(&partial).map_err(|e| format!("{}: {e}", partial.display()))?;
     let mut zip = ZipWriter::new(file);
     let text = SimpleFileOptions::default()
         .compression_method(CompressionMethod::Deflated)
         .unix_permissions(0o644);
-    let binary = text.unix_permissions(0o755);
-    let add = |zip: &mut ZipWriter<std::fs::File>,
-               name: &str,
-               bytes: &[u8],
-               opts|
-     -> Result<(), String> {
-        zip.start_file(name, opts).map_err(zip_err)?;
-        zip.write_all(bytes).map_err(zip_err)
-    };
-    add(
-        &mut zip,
-        "modelDescription.xml",
-        md::model_description_xml().as_bytes(),
-        text,
-    )?;
-    let library = std::fs::read(so).map_err(|e| format!("{}: {e}", so.display()))?;
-    add(
-        &mut zip,
-        &format!("binaries/linux64/{}.so", md::MODEL_IDENTIFIER),
-        &library,
-        binary,
-    )?;
-    add(
-        &mut zip,
-        "resources/README.txt",
-        RESOURCES_README.as_bytes(),
-        text,
-    )?;
-    for name in DATABASE_FILES {
-        let path = database.join(name);
-        let bytes = std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-        add(
-            &mut zip,
-            &format!("resources/default_ship/{name}"),
-            &bytes,
-            text,
-        )?;
+    let library = text.unix_permissions(0o755);
+    for e in entries {
+        zip.start_file(e.name.as_str(), if e.library { library } else { text })
+            .map_err(zip_err)?;
+        zip.write_all(&e.bytes).map_err(zip_err)?;
     }
-    add(
-        &mut zip,
-        "documentation/index.html",
-        md::documentation_html().as_bytes(),
-        text,
-    )?;
     zip.finish().map_err(zip_err)?;
-    std::fs::rename(&partial, fmu_path).map_err(|e| format!("{}: {e}", fmu_path.display()))
+    std::fs::rename(&partial, path).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Assembles FoilHull.fmu at `fmu_path`: modelDescription.xml, the library `so`, resources/
+/// with the default ship's `database`, documentation/index.html and the validation dossier
+/// `validation_html` (`dossier::ENTRY`).
+pub fn write_fmu(
+    fmu_path: &Path,
+    so: &Path,
+    database: &Path,
+    validation_html: &str,
+) -> Result<(), String> {
+    let mut entries = vec![
+        Entry::text("modelDescription.xml", md::model_description_xml()),
+        Entry::library(md::MODEL_IDENTIFIER, so)?,
+        Entry::text("resources/README.txt", RESOURCES_README),
+    ];
+    for name in DATABASE_FILES {
+        entries.push(Entry::text(
+            &format!("resources/default_ship/{name}"),
+            read(&database.join(name))?,
+        ));
+    }
+    entries.push(Entry::text(
+        "documentation/index.html",
+        md::documentation_html(),
+    ));
+    entries.push(Entry::text(crate::dossier::ENTRY, validation_html));
+    write_archive(fmu_path, &entries)
 }
 
 /// Assembles `FoilController.fmu` (modelDescription.xml, binaries/linux64/FoilController.so).
 pub fn write_controller_fmu(fmu_path: &Path, so: &Path) -> Result<(), String> {
-    let partial = fmu_path.with_extension("fmu.partial");
-    let file =
-        std::fs::File::create(&partial).map_err(|e| format!("{}: {e}", partial.display()))?;
-    let mut zip = ZipWriter::new(file);
-    let text = SimpleFileOptions::default()
-        .compression_method(CompressionMethod::Deflated)
-        .unix_permissions(0o644);
-    let binary = text.unix_permissions(0o755);
-    let library = std::fs::read(so).map_err(|e| format!("{}: {e}", so.display()))?;
-    let description = md::controller_model_description_xml();
-    let entries: [(String, &[u8], SimpleFileOptions); 2] = [
-        ("modelDescription.xml".into(), description.as_bytes(), text),
-        (
-            format!("binaries/linux64/{}.so", md::CONTROLLER_IDENTIFIER),
-            &library,
-            binary,
-        ),
-    ];
-    for (name, bytes, opts) in entries {
-        zip.start_file(name, opts).map_err(zip_err)?;
-        zip.write_all(bytes).map_err(zip_err)?;
-    }
-    zip.finish().map_err(zip_err)?;
-    std::fs::rename(&partial, fmu_path).map_err(|e| format!("{}: {e}", fmu_path.display()))
-}
-
-/// Adds the text file `name` with `bytes` to the finished archive at `fmu_path` (deflate,
-/// mode 0644), as `write_fmu` writes its text entries.
-pub fn append(fmu_path: &Path, name: &str, bytes: &[u8]) -> Result<(), String> {
-    let file = std::fs::OpenOptions::new()
-        .read(true)
-        .write(true)
-        .open(fmu_path)
-        .map_err(|e| format!("{}: {e}", fmu_path.display()))?;
-    let mut zip = ZipWriter::new_append(file).map_err(zip_err)?;
-    let text = SimpleFileOptions::default()
-        .compression_method(CompressionMethod::Deflated)
-        .unix_permissions(0o644);
-    zip.start_file(name, text).map_err(zip_err)?;
-    zip.write_all(bytes).map_err(zip_err)?;
-    zip.finish().map_err(zip_err)?;
-    Ok(())
+    write_archive(
+        fmu_path,
+        &[
+            Entry::text(
+                "modelDescription.xml",
+                md::controller_model_description_xml(),
+            ),
+            Entry::library(md::CONTROLLER_IDENTIFIER, so)?,
+        ],
+    )
 }

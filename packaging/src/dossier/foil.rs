@@ -434,11 +434,7 @@ pub fn sections(f: &Foils) -> (Vec<Section>, Vec<Summary>) {
             f.lift_vs_jones, f.garrick_ct
         ),
         tolerance: "0.005".into(),
-        verdict: if ok {
-            Verdict::Agrees
-        } else {
-            Verdict::Disagrees
-        },
+        verdict: Verdict::agrees_if(ok),
         anchor: "theodorsen",
     });
     let theory = Section {

@@ -95,6 +95,15 @@ pub enum Verdict {
 }
 
 impl Verdict {
+    /// Agrees when the check holds, else disagrees.
+    pub fn agrees_if(holds: bool) -> Self {
+        if holds {
+            Verdict::Agrees
+        } else {
+            Verdict::Disagrees
+        }
+    }
+
     pub fn html(self) -> String {
         match self {
             Verdict::Agrees => r#"<span class="ok">agrees</span>"#.into(),

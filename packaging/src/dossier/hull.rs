@@ -766,11 +766,7 @@ pub fn sections(h: &Hulls) -> (Vec<Section>, Vec<Summary>) {
             fmt(fn4.over_prediction_at_peak, 1)
         ),
         tolerance: "goal 0.10".into(),
-        verdict: if worst_speed < TANK_GOAL {
-            Verdict::Agrees
-        } else {
-            Verdict::Disagrees
-        },
+        verdict: Verdict::agrees_if(worst_speed < TANK_GOAL),
         anchor: "tank",
     });
     let tank_section = Section {
@@ -891,11 +887,7 @@ pub fn sections(h: &Hulls) -> (Vec<Section>, Vec<Summary>) {
             fmt(100.0 * z.coefficients[2].1, 0)
         ),
         tolerance: "4 % / 3 %; A33 25 %, A55 40 %".into(),
-        verdict: if z.heave.1 < 0.04 && z.pitch.1 < 0.03 {
-            Verdict::Agrees
-        } else {
-            Verdict::Disagrees
-        },
+        verdict: Verdict::agrees_if(z.heave.1 < 0.04 && z.pitch.1 < 0.03),
         anchor: "capytaine",
     });
     summary.push(Summary {
@@ -907,11 +899,7 @@ pub fn sections(h: &Hulls) -> (Vec<Section>, Vec<Summary>) {
             fmt(100.0 * d.pitch.0, 1)
         ),
         tolerance: "8 %".into(),
-        verdict: if d.heave.0 < 0.08 && d.pitch.0 < 0.08 {
-            Verdict::Agrees
-        } else {
-            Verdict::Disagrees
-        },
+        verdict: Verdict::agrees_if(d.heave.0 < 0.08 && d.pitch.0 < 0.08),
         anchor: "capytaine",
     });
     let capy_section = Section {
