@@ -52,8 +52,8 @@ use num_complex::Complex64;
 mod foils;
 mod surge;
 pub use foils::{
-    inflow_angle, CouplingResidual, FoilPitch, ForcedPitch, PitchActuator, PitchReference,
-    ShipFoil, ShipFoilOutput, ShipOutputs, SpringPitch, MAX_FOIL_PITCH_RAD,
+    inflow_angle, CouplingResidual, FoilPitch, ForcedPitch, HeldCommand, PitchActuator,
+    PitchReference, ShipFoil, ShipFoilOutput, ShipOutputs, SpringPitch, MAX_FOIL_PITCH_RAD,
 };
 use foils::{CouplingContext, CouplingScratch, FoilCoupling, FoilKinematics, StageKinematics};
 pub use surge::{
@@ -530,8 +530,10 @@ pub struct Ship {
     coupling: Option<FoilCoupling>,
     /// Start of the foils' running means (s).
     average_start_s: f64,
-    /// Pitch commands of the foils (rad, relative to the hull), one per foil.
+    /// Pitch commands of the foils (rad, relative to the hull), one per foil, and as the last
+    /// `advance` held them.
     pitch_commands: Vec<f64>,
+    held_commands: Vec<HeldCommand>,
     /// The worst unconverged foil coupling since the last `take_coupling_residual`.
     unconverged: Option<CouplingResidual>,
     /// How the dofs move, and the time a sampled motion was set at.
@@ -677,6 +679,7 @@ impl Ship {
             c.reset_states(&mut state);
         }
         let n_state = state.len();
+        let n_foils = coupling.as_ref().map_or(0, FoilCoupling::foil_count);
         Ok(Self {
             roll_critical_damping: def.roll_critical_damping,
             linear: LinearTerms {
@@ -693,7 +696,8 @@ impl Ship {
             time_s: 0.0,
             external_force: [0.0; 4],
             rk4: Rk4::new(n_state),
-            pitch_commands: vec![0.0; coupling.as_ref().map_or(0, FoilCoupling::foil_count)],
+            pitch_commands: vec![0.0; n_foils],
+            held_commands: vec![HeldCommand::default(); n_foils],
             coupling,
             average_start_s: 0.0,
             unconverged: None,
@@ -765,8 +769,9 @@ struct Dynamics<'a> {
     /// Excitation precomputed at the RK4 stage times (t, t + h/2, t + h) of the step.
     excitation_at_stages: Option<[(f64, [f64; 4]); 3]>,
     coupling: Option<&'a FoilCoupling>,
-    /// The foils' pitch commands (rad), one per foil.
+    /// The foils' pitch commands (rad), one per foil, and as the interval holds them.
     pitch_commands: &'a [f64],
+    held_commands: &'a [HeldCommand],
     /// Foil wave kinematics precomputed at the RK4 stage times of the step.
     foil_kinematics: &'a [(f64, FoilKinematics)],
     /// The exact sea at the ship's time after a step (`Ship::sea_now`), for an evaluation
@@ -870,6 +875,7 @@ impl Dynamics<'_> {
             hull_force,
             prescribed_acceleration,
             pitch_commands: self.pitch_commands,
+            held_commands: self.held_commands,
             warm_starts: self.warm_starts,
             tolerance: self.coupling_tolerance,
             stage_kinematics: self.foil_kinematics,
@@ -963,6 +969,7 @@ impl Ship {
             excitation_at_stages: None,
             coupling: self.coupling.as_ref(),
             pitch_commands: &self.pitch_commands,
+            held_commands: &self.held_commands,
             foil_kinematics: &[],
             sea_now: self.sea_now(),
             motion: self.motion,
@@ -1113,6 +1120,7 @@ impl Ship {
             conv.check_step(h)?;
         }
         let t_start = self.time_s;
+        self.hold_pitch_commands(interval_s);
         // The foil coupling's fixed point starts from the previous stage's solution, and each
         // step's first one from rest: a step depends only on the state, so that a restored
         // FMU state continues bit for bit. The storage is the ship's, kept between steps.
@@ -1146,6 +1154,7 @@ impl Ship {
                 ),
                 coupling: self.coupling.as_ref(),
                 pitch_commands: &self.pitch_commands,
+                held_commands: &self.held_commands,
                 foil_kinematics: if self.coupling.is_some() {
                     &self.stage_kinematics.stages
                 } else {
@@ -1302,6 +1311,52 @@ impl Ship {
     /// The pitch commands of the foils (rad), in foil order.
     pub fn pitch_commands(&self) -> &[f64] {
         &self.pitch_commands
+    }
+
+    /// The commands as the last `advance` held them (in foil order; zero before the first):
+    /// the next interval's command rate is the jump from them. With `state`, what a restored
+    /// ship needs.
+    pub fn held_pitch_commands(&self) -> &[HeldCommand] {
+        &self.held_commands
+    }
+
+    /// Restores `held_pitch_commands` (with `set_state`).
+    pub fn set_held_pitch_commands(&mut self, held: &[HeldCommand]) -> Result<()> {
+        if held.len() != self.held_commands.len() {
+            return Err(ModelError::InvalidInput {
+                name: "held pitch commands".into(),
+                reason: format!(
+                    "{} values, this ship has {} foils",
+                    held.len(),
+                    self.held_commands.len()
+                ),
+            });
+        }
+        for (i, h) in held.iter().enumerate() {
+            let n = i + 1;
+            let limit = MAX_FOIL_PITCH_RAD;
+            crate::error::in_range(
+                &format!("foil[{n}].heldPitchCommand"),
+                h.angle_rad,
+                -limit,
+                limit,
+            )?;
+            crate::error::finite(&format!("foil[{n}].heldPitchCommandRate"), h.rate_rad_s)?;
+        }
+        self.held_commands.copy_from_slice(held);
+        Ok(())
+    }
+
+    /// At the start of an interval: each command's rate over it is its jump from the held
+    /// one spread over the interval (the actuator's impulse, `FoilPitch::Command`), and the
+    /// command is held from now on.
+    fn hold_pitch_commands(&mut self, interval_s: f64) {
+        for (held, command) in self.held_commands.iter_mut().zip(&self.pitch_commands) {
+            *held = HeldCommand {
+                angle_rad: *command,
+                rate_rad_s: (command - held.angle_rad) / interval_s,
+            };
+        }
     }
 
     /// The worst fixed point of the foil coupling that did not converge since the last call

@@ -10,8 +10,8 @@ use common::*;
 use foilhull_model::foil::{Arrangement, Circulation, Foil, FoilOptions, Planform};
 use foilhull_model::foil_linear::{rao_with_wings, LinearFoilOptions, LinearWing, UnsteadyModel};
 use foilhull_model::ship::{
-    FoilPitch, PitchActuator, PitchReference, Ship, ShipDefinition, ShipFoil, SpringPitch,
-    TimeDomainOptions,
+    FoilPitch, ForcedPitch, PitchActuator, PitchReference, Ship, ShipDefinition, ShipFoil,
+    SpringPitch, TimeDomainOptions,
 };
 use foilhull_model::water::Water;
 use foilhull_model::waves::{SeaState, WaveField};
@@ -344,6 +344,79 @@ fn command_pitch_follows_the_rate_limited_first_order_actuator() {
         assert!(e.contains("foil[1].pitchCommand"), "{e}");
     }
     assert!(s.set_pitch_command(1, 0.0).is_err());
+}
+
+/// The command mode's pitch acceleration, which carries the foil's added-mass loads, against
+/// a second method: the forced mode's analytic theta = A sin(w t). Sampled every `dt_s` and
+/// held, the command c = theta + tau d(theta)/dt makes the first-order actuator follow that
+/// pitch, so that the commanded foil's pivot moment and thrust converge on the forced
+/// foil's as the sample shrinks, if the held command's jumps are counted in the acceleration
+/// (the mean of -rate/tau alone is no acceleration at all). Calm water at 10.6 kn, ship free.
+#[test]
+fn commanded_pitch_converges_on_the_forced_pitch_with_its_acceleration() {
+    let (def, model) = seed_ship();
+    let (amplitude, omega, tau) = (0.15, 2.0, 0.05);
+    let wing = |pitch| {
+        ShipFoil::new(
+            Foil::naca0012(Planform::seed_horizontal(), FoilOptions::default()).unwrap(),
+            [15.0, 0.0, -3.6],
+            pitch,
+        )
+    };
+    let forced = FoilPitch::Forced(ForcedPitch {
+        neutral_rad: 0.0,
+        amplitude_rad: amplitude,
+        phase_rad: -0.5 * PI,
+        omega_rad_s: omega,
+    });
+    let commanded = FoilPitch::Command(PitchActuator {
+        time_constant_s: tau,
+        rate_limit_rad_s: 10.0,
+    });
+    let (settle, end) = (3.0 * 2.0 * PI / omega, 8.0 * 2.0 * PI / omega);
+    // (rms of the pivot moment, its rms difference from the forced foil's, mean thrust).
+    let run = |dt_s: f64| {
+        let opts = TimeDomainOptions {
+            solver_step_s: 0.001,
+            ..TimeDomainOptions::default()
+        };
+        let ship = |pitch| Ship::with_foils(def, model, calm(def), opts, vec![wing(pitch)]);
+        let (mut f, mut c) = (ship(forced).unwrap(), ship(commanded).unwrap());
+        let (mut m2, mut d2, mut thrust, mut n) = (0.0, 0.0, [0.0; 2], 0.0);
+        while f.time_s() < end - 1e-9 {
+            let t = f.time_s();
+            let command = amplitude * ((omega * t).sin() + tau * omega * (omega * t).cos());
+            c.set_pitch_command(0, command).unwrap();
+            f.advance(dt_s).unwrap();
+            c.advance(dt_s).unwrap();
+            if f.time_s() > settle {
+                let (a, b) = (f.foil_outputs().unwrap()[0], c.foil_outputs().unwrap()[0]);
+                m2 += a.pivot_moment_nm.powi(2);
+                d2 += (b.pivot_moment_nm - a.pivot_moment_nm).powi(2);
+                thrust[0] += a.thrust_n;
+                thrust[1] += b.thrust_n;
+                n += 1.0;
+            }
+        }
+        ((m2 / n).sqrt(), (d2 / n).sqrt(), thrust.map(|t| t / n))
+    };
+    let mut errors = Vec::new();
+    for dt_s in [0.004, 0.001] {
+        let (moment, difference, [t_forced, t_commanded]) = run(dt_s);
+        let (moment_error, thrust_error) = (difference / moment, t_commanded / t_forced - 1.0);
+        println!(
+            "held every {dt_s} s: pivot moment rms {moment:.1} N m, commanded - forced rms \
+             {:.2} %; mean thrust {t_forced:.1} N forced, {t_commanded:.1} N commanded \
+             ({:+.3} %)",
+            100.0 * moment_error,
+            100.0 * thrust_error
+        );
+        errors.push((moment_error, thrust_error.abs()));
+    }
+    // First order in the sample: a quarter of the error at a quarter of the sample.
+    let (coarse, fine) = (errors[0], errors[1]);
+    assert!(fine.0 < 0.02 && fine.1 < 0.005, "{fine:?}");
+    assert!(fine.0 < 0.4 * coarse.0, "{coarse:?} -> {fine:?}");
 }
 
 /// Long-crested Bretschneider sea, 200 components (the default scenario: SC 5, Hs 5 m, Tp 11 s).

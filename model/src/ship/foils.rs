@@ -69,8 +69,8 @@ pub enum FoilPitch {
     },
     /// Torsion spring at the pivot: the pitch is its own degree of freedom (third seed eq. 3).
     Spring(SpringPitch),
-    /// The pitch follows an external command (`Ship::set_pitch_command`) through a first-order
-    /// actuator with a rate limit.
+    /// The pitch follows an external command (`Ship::set_pitch_command`), held over each
+    /// `Ship::advance`, through a first-order actuator with a rate limit.
     Command(PitchActuator),
     /// Forced harmonic pitch relative to the hull (the forced-motion rig's pitching foil):
     /// theta_rel = neutral + amplitude cos(omega t + phase), rate and acceleration analytic.
@@ -103,8 +103,18 @@ pub struct SpringPitch {
     pub neutral_rad: f64,
 }
 
+/// A command-mode foil's command as the last `Ship::advance` held it: the angle (rad,
+/// relative to the hull) and its rate over that interval (rad/s): its jump from the
+/// interval before, spread over the interval (see `PitchActuator`).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HeldCommand {
+    pub angle_rad: f64,
+    pub rate_rad_s: f64,
+}
+
 /// Pitch actuator of the command mode: d(theta_rel)/dt = clamp((theta_cmd - theta_rel)/tau,
-/// -r, r).
+/// -r, r). Its acceleration, which the foil's added-mass loads need, spreads each jump of the
+/// held command over the interval it starts (error of order interval / tau).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PitchActuator {
     /// Time constant tau (s), > 0.
@@ -525,6 +535,9 @@ pub fn inflow_angle((normal, axial): (f64, f64)) -> f64 {
 struct PitchDrive {
     time_s: f64,
     command_rad: f64,
+    /// The command's rate over the interval (rad/s): its jump from the last interval's
+    /// command spread over this one.
+    command_rate_rad_s: f64,
 }
 
 /// Pitch of a foil at one instant: relative angle and rate, and the relative acceleration.
@@ -614,6 +627,7 @@ impl FoilCoupling {
                 let at_rest = PitchDrive {
                     time_s: 0.0,
                     command_rad: 0.0,
+                    command_rate_rad_s: 0.0,
                 };
                 let e = f.evaluate(self.speed_m_s, &y, xdd, &f.calm_waves(), 0.0, at_rest)?;
                 q += Vector4::from(e.generalized);
@@ -761,6 +775,7 @@ impl FoilCoupling {
         let drive = |i: usize| PitchDrive {
             time_s: t,
             command_rad: context.pitch_commands.get(i).copied().unwrap_or(0.0),
+            command_rate_rad_s: context.held_commands.get(i).map_or(0.0, |h| h.rate_rad_s),
         };
         let mut xdd = match (prescribed, warm.acceleration) {
             (Some(a), _) => a,
@@ -929,8 +944,9 @@ pub(super) struct CouplingContext<'a> {
     pub(super) hull_force: Vector4<f64>,
     /// The prescribed motion's accelerations (None when the ship is free).
     pub(super) prescribed_acceleration: Option<[f64; 4]>,
-    /// The foils' pitch commands (rad), one per foil.
+    /// The foils' pitch commands (rad), one per foil, and as the interval holds them.
     pub(super) pitch_commands: &'a [f64],
+    pub(super) held_commands: &'a [HeldCommand],
     /// Whether the fixed point starts from the scratch's last solution (else from rest).
     pub(super) warm_starts: bool,
     /// How close to its fixed point the iteration stops (relative acceleration:
@@ -1207,11 +1223,16 @@ impl AttachedFoil {
                 }
             }
             FoilPitch::Command(act) => {
-                // d(theta)/dt = clamp((theta_cmd - theta)/tau, -r, r).
+                // d(theta)/dt = clamp((theta_cmd - theta)/tau, -r, r), so that
+                // d2(theta)/dt2 = (d(theta_cmd)/dt - d(theta)/dt)/tau off the limit. A held
+                // command's rate is its jumps, impulses in the acceleration: each is spread
+                // over the interval it starts, so that the interval's change of pitch rate
+                // is the actuator's (without it, -rate/tau alone is a spurious mean
+                // acceleration: -k/tau for a ramp k t).
                 let unlimited = (command - p[0]) / act.time_constant_s;
                 let rate = unlimited.clamp(-act.rate_limit_rad_s, act.rate_limit_rad_s);
                 let acceleration = if rate == unlimited {
-                    -rate / act.time_constant_s
+                    (drive.command_rate_rad_s - rate) / act.time_constant_s
                 } else {
                     0.0
                 };
