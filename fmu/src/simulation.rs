@@ -38,7 +38,8 @@ use foilhull_model::ship::{
     ShipOutputs, Surge, TimeDomainOptions,
 };
 use foilhull_model::ship::{
-    FoilPitch, ForcedPitch, PitchActuator, PitchReference, ShipFoil, ShipMotion, SpringPitch,
+    FoilPitch, ForcedPitch, HeldCommand, PitchActuator, PitchReference, ShipFoil, ShipMotion,
+    SpringPitch,
 };
 use foilhull_model::strip::{hydro_database, SectionMethod, StripOptions};
 use foilhull_model::twin_section::TwinInteraction;
@@ -98,6 +99,14 @@ pub struct Built {
     pub motion_from_inputs: bool,
 }
 
+/// The time, state and held pitch commands an `advance` started from.
+#[derive(Debug, Clone, Default)]
+struct StepStart {
+    time_s: f64,
+    state: Vec<f64>,
+    held_pitch_commands: Vec<HeldCommand>,
+}
+
 /// A running simulation: the shared build and the ship that moves.
 #[derive(Debug, Clone)]
 pub struct Simulation {
@@ -106,8 +115,8 @@ pub struct Simulation {
     /// The outputs of the ship as it is now: computed on the first read after it changed
     /// (one coupled evaluation), copied by every read after that.
     outputs: Option<ShipOutputs>,
-    /// The time and state the last `advance` started from (storage kept between steps).
-    start: (f64, Vec<f64>),
+    /// What the last `advance` started from (storage kept between steps).
+    start: StepStart,
     /// The wave probes of `wave.elevation` (midship) and `wave.probe[i]`, with the positions
     /// they were made for (the probes' positions are tunable).
     probes: Vec<Option<((f64, f64), WaveProbe)>>,
@@ -120,7 +129,7 @@ impl Simulation {
             built,
             ship,
             outputs: None,
-            start: (0.0, Vec::new()),
+            start: StepStart::default(),
             probes: Vec::new(),
         }
     }
@@ -160,17 +169,25 @@ impl Simulation {
     /// Advances the ship by `h` (s), keeping the state it started from for
     /// `restore_start`; allocates nothing once a step has run.
     pub fn advance(&mut self, h: f64) -> Result<(), String> {
-        self.start.0 = self.ship.time_s();
-        self.start.1.clear();
-        self.start.1.extend_from_slice(self.ship.state());
+        let start = &mut self.start;
+        start.time_s = self.ship.time_s();
+        start.state.clear();
+        start.state.extend_from_slice(self.ship.state());
+        start.held_pitch_commands.clear();
+        start
+            .held_pitch_commands
+            .extend_from_slice(self.ship.held_pitch_commands());
         self.ship_mut().advance(h).map_err(|e| e.to_string())
     }
 
     /// Back to the state the last `advance` started from.
     pub fn restore_start(&mut self) -> Result<(), String> {
-        let (time_s, state) = std::mem::take(&mut self.start);
-        let restored = self.ship_mut().set_state(time_s, &state);
-        self.start = (time_s, state);
+        let start = std::mem::take(&mut self.start);
+        let ship = self.ship_mut();
+        let restored = ship
+            .set_state(start.time_s, &start.state)
+            .and_then(|()| ship.set_held_pitch_commands(&start.held_pitch_commands));
+        self.start = start;
         restored.map_err(|e| e.to_string())
     }
 

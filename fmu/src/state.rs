@@ -10,20 +10,23 @@
 //! start time f64, stop time and tolerance (u8 flag + f64), last successful time f64,
 //! terminated u8, then every table variable in order (vr u32, type u8, flag u8, value: f64 /
 //! i32 / u8 / u32 length + UTF-8), then the ship (flag u8; ship time f64, state length u32,
-//! state f64s, external force 4 f64). Loading checks magic, version, GUID, sizes, checksum,
-//! the variable order and every value against the table; the ship is rebuilt from the
-//! parameters (bit-identical, the build is deterministic), its state restored and its foils'
-//! pitch commands taken from the restored `foil[i].pitchCommand` inputs, so a trajectory
-//! continues bit for bit. Version 2 has the foil variables of issue 4; version 1 states are
-//! refused.
+//! state f64s, external force 4 f64, held pitch commands: count u32, angle and rate f64
+//! each). Loading checks magic, version, GUID, sizes, checksum, the variable order and every
+//! value against the table; the ship is rebuilt from the parameters (bit-identical, the build
+//! is deterministic), its state restored, its foils' pitch commands taken from the restored
+//! `foil[i].pitchCommand` inputs and the commands its last step held restored (the next
+//! step's command rate is the jump from them), so a trajectory continues bit for bit.
+//! Version 2 had the foil variables of issue 4, version 3 adds the held commands; earlier
+//! states are refused.
 
 use crate::dispatch::validate_value;
 use crate::instance::{Core, Experiment, Instance, Phase, Value};
 use crate::simulation::Simulation;
+use foilhull_model::ship::HeldCommand;
 use foilhull_model_description::{variables, VarType};
 
 pub const STATE_MAGIC: &[u8; 8] = b"FOILHULL";
-pub const FORMAT_VERSION: u32 = 2;
+pub const FORMAT_VERSION: u32 = 3;
 /// Marks a live FMU state allocated by this FMU.
 pub const SNAPSHOT_MAGIC: u64 = 0x466f_696c_5374_6174; // "FoilStat"
 
@@ -190,6 +193,12 @@ pub fn serialize(core: &Core, guid: &str) -> Vec<u8> {
             for f in sim.ship().external_force() {
                 p.f64(f);
             }
+            let held = sim.ship().held_pitch_commands();
+            p.u32(held.len() as u32);
+            for c in held {
+                p.f64(c.angle_rad);
+                p.f64(c.rate_rad_s);
+            }
         }
     }
     let payload = p.0;
@@ -209,6 +218,7 @@ struct ShipState {
     time_s: f64,
     state: Vec<f64>,
     external_force: [f64; 4],
+    held_pitch_commands: Vec<HeldCommand>,
 }
 
 /// Reads serialised bytes into a new core, rebuilding the ship through `inst` (its build
@@ -303,10 +313,23 @@ pub fn deserialize(inst: &mut Instance, bytes: &[u8], guid: &str) -> Result<Core
         for f in external_force.iter_mut() {
             *f = r.f64()?;
         }
+        let held = r.u32()? as usize;
+        if held > body.len() / 16 {
+            return Err(format!("{held} held pitch commands exceed the data"));
+        }
+        let held_pitch_commands = (0..held)
+            .map(|_| {
+                Ok(HeldCommand {
+                    angle_rad: r.f64()?,
+                    rate_rad_s: r.f64()?,
+                })
+            })
+            .collect::<Result<Vec<_>, String>>()?;
         Some(ShipState {
             time_s,
             state,
             external_force,
+            held_pitch_commands,
         })
     } else {
         None
@@ -336,6 +359,9 @@ pub fn deserialize(inst: &mut Instance, bytes: &[u8], guid: &str) -> Result<Core
             .map_err(|e| format!("ship state: {e}"))?;
         // The ship's commands are the inputs' (every set and every step passes them on).
         sim.set_pitch_commands(&core.values.pitch_commands())
+            .map_err(|e| format!("ship state: {e}"))?;
+        sim.ship_mut()
+            .set_held_pitch_commands(&s.held_pitch_commands)
             .map_err(|e| format!("ship state: {e}"))?;
         core.simulation = Some(sim);
     }

@@ -504,7 +504,9 @@ fn restore(fmu: &Fmu, bytes: &[u8]) -> fmi2Status {
 #[test]
 fn fmu_states_carry_the_pitch_commands_and_continue_bit_for_bit() {
     // Two commanded foils (foil[1] and foil[3], a copy of the wing 15 m aft) in the default
-    // sea; commands set at 10 s, the state taken at 20 s.
+    // sea; commands set at 10 s, the state taken at 20 s, foil[1]'s command changed after it
+    // (the next step's pitch acceleration follows the jump from the held command, which the
+    // state must carry).
     let setup = |name: &str| {
         let fmu = Fmu::new(name);
         for slot in [1, 3] {
@@ -527,18 +529,21 @@ fn fmu_states_carry_the_pitch_commands_and_continue_bit_for_bit() {
     assert_eq!(a.set_real("foil[3].pitchCommand", -0.1), fmi2OK);
     run(&a, 10.0, 0.05, 200);
     let bytes = serialize_now(&a);
+    assert_eq!(a.set_real("foil[1].pitchCommand", 0.25), fmi2OK);
     let first = run(&a, 20.0, 0.05, 200);
     // The commands reached the foils.
-    assert!((a.get_real("foil[1].pitchAngle") - 0.2).abs() < 1e-6);
+    assert!((a.get_real("foil[1].pitchAngle") - 0.25).abs() < 1e-6);
     assert!((a.get_real("foil[3].pitchAngle") + 0.1).abs() < 1e-6);
-    // A fresh instance (commands 0) restored from the bytes continues bit for bit.
+    // A fresh instance (commands 0, none held) restored from the bytes continues bit for bit.
     let b = setup("b");
     assert_eq!(restore(&b, &bytes), fmi2OK, "{:?}", b.log.all());
     assert_eq!(b.get_real("foil[1].pitchCommand"), 0.2);
+    assert_eq!(b.set_real("foil[1].pitchCommand", 0.25), fmi2OK);
     assert_eq!(run(&b, 20.0, 0.05, 200), first);
     // The same instance, with other commands set after the state was taken, too.
     assert_eq!(a.set_real("foil[1].pitchCommand", -0.3), fmi2OK);
     assert_eq!(restore(&a, &bytes), fmi2OK, "{:?}", a.log.all());
+    assert_eq!(a.set_real("foil[1].pitchCommand", 0.25), fmi2OK);
     assert_eq!(run(&a, 20.0, 0.05, 200), first);
 }
 
