@@ -11,8 +11,9 @@ controller, its pitch commands back into foil[1..2].pitchCommand (pitchMode 3), 
   held below its limit;
 - the controlled active rule (w = 0.5) reproduces FoilHull's built-in pitchMode 1: the
   motions and the wing's pitch within 1 %, its mean thrust within 8 % (the commanded wing
-  follows a sampled command through a 0.1 s actuator and carries the pitch acceleration's
-  added-mass terms that the built-in rule neglects).
+  follows a command sampled every 0.05 s, a sample late, through a 0.1 s actuator; the
+  model's own loop, model/tests/commanded_active_rule.rs, closes the thrust gap to under 1 %
+  as the sample shrinks to 1 ms).
 Each figure is printed (pytest -s); libcosimpy's booleans are asserted."""
 
 import math
