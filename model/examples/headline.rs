@@ -32,8 +32,8 @@ use foilhull_model::foil::{
     SEA_WATER_KINEMATIC_VISCOSITY,
 };
 use foilhull_model::foil_linear::{
-    rao_with_wings, sea_statistics, sears, theodorsen, LinearFoilOptions, LinearWing,
-    PitchReference, UnsteadyModel, WingArrangement,
+    rao_with_wings, sea_statistics, sears, theodorsen, HeadlineSteps, LinearFoilOptions,
+    LinearWing, PitchReference, UnsteadyModel, WingArrangement,
 };
 use foilhull_model::hull::Hull;
 use foilhull_model::hydrodynamics::encounter_frequency;
@@ -289,15 +289,6 @@ struct Row {
     check: Check,
 }
 
-/// The seed's linear model: C = S = 1 with the root-chord added mass (eqs. 18-22), no wave
-/// added mass, hull-referenced pitch (eq. 13), lift normal to the inflow (eq. 23).
-fn seed_linear() -> LinearFoilOptions {
-    LinearFoilOptions {
-        strips: strips(),
-        ..LinearFoilOptions::seed()
-    }
-}
-
 /// The time domain's linear limit: quasi-steady circulation, no stall, drag or free surface
 /// (the 3D factor and with it the induced drag stay).
 fn linear_limit() -> FoilOptions {
@@ -405,23 +396,13 @@ fn rows() -> Result<Vec<Row>> {
 
 /// Rows 1-5: the linear frequency domain on the strip-theory ship.
 fn frequency_rows() -> Vec<Row> {
-    let seed = seed_linear();
-    let wave_am = LinearFoilOptions {
-        wave_added_mass: true,
-        ..seed
-    };
-    let local_chord = LinearFoilOptions {
-        unsteady: UnsteadyModel::QuasiSteadyLocalChord,
-        ..wave_am
-    };
-    let absolute = LinearFoilOptions {
-        pitch_reference: PitchReference::Absolute,
-        ..seed
-    };
-    let exact = LinearFoilOptions {
-        unsteady: UnsteadyModel::Exact,
-        ..local_chord
-    };
+    let HeadlineSteps {
+        seed,
+        absolute,
+        wave_added_mass: wave_am,
+        local_chord,
+        exact,
+    } = LinearFoilOptions::headline_steps(strips());
     vec![
         row(
             "FD seed: C=S=1, root-chord a33, hull ref",

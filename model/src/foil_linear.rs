@@ -241,12 +241,57 @@ impl Default for LinearFoilOptions {
     }
 }
 
+/// The headline walk's frequency-domain rows (`LinearFoilOptions::headline_steps`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HeadlineSteps {
+    /// 1: the seed's model (eqs. 13-23): C = S = 1, root-chord added mass, hull reference.
+    pub seed: LinearFoilOptions,
+    /// 2: (1) with the earth pitch reference (eq. 3 read literally).
+    pub absolute: LinearFoilOptions,
+    /// 3: (1) + the wave's added-mass force m_a dv/dt.
+    pub wave_added_mass: LinearFoilOptions,
+    /// 4: (3) + the local chord in the added mass.
+    pub local_chord: LinearFoilOptions,
+    /// 5: (4) with Theodorsen C(k) and Sears S(k).
+    pub exact: LinearFoilOptions,
+}
+
 impl LinearFoilOptions {
     /// The seed's model verbatim: C = S = 1, no wave added mass, inflow-normal lift.
     pub fn seed() -> Self {
         Self {
             wave_added_mass: false,
             ..Self::default()
+        }
+    }
+
+    /// The frequency-domain steps of the headline walk (README, "The headline explained",
+    /// rows 1-5) from the seed's model on `strips` strips, each one modelling step on.
+    pub fn headline_steps(strips: usize) -> HeadlineSteps {
+        let seed = Self {
+            strips,
+            ..Self::seed()
+        };
+        let wave_added_mass = Self {
+            wave_added_mass: true,
+            ..seed
+        };
+        let local_chord = Self {
+            unsteady: UnsteadyModel::QuasiSteadyLocalChord,
+            ..wave_added_mass
+        };
+        HeadlineSteps {
+            seed,
+            absolute: Self {
+                pitch_reference: PitchReference::Absolute,
+                ..seed
+            },
+            wave_added_mass,
+            local_chord,
+            exact: Self {
+                unsteady: UnsteadyModel::Exact,
+                ..local_chord
+            },
         }
     }
 

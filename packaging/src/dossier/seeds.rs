@@ -6,9 +6,7 @@
 use super::html::{code, esc, fmt, table, Section, Summary, Verdict};
 use foilhull_model::added_resistance::{AddedResistance, HeavePitch};
 use foilhull_model::foil::Planform;
-use foilhull_model::foil_linear::{
-    rao_with_wings, sea_statistics, LinearFoilOptions, LinearWing, PitchReference, UnsteadyModel,
-};
+use foilhull_model::foil_linear::{rao_with_wings, sea_statistics, LinearFoilOptions, LinearWing};
 use foilhull_model::hull::Hull;
 use foilhull_model::resistance::{CalmWaterResistance, ResistanceOptions};
 use foilhull_model::ship::ShipDefinition;
@@ -161,27 +159,8 @@ pub fn compute(ships: &Ships) -> Res<Seeds> {
         added.push((hs, tp, bare / 1e3, winged / 1e3));
     }
     // The headline's rows 1-5 (examples/headline.rs, frequency_rows).
-    let strips = Planform::seed_horizontal().strips;
-    let seed = LinearFoilOptions {
-        strips,
-        ..LinearFoilOptions::seed()
-    };
-    let wave_am = LinearFoilOptions {
-        wave_added_mass: true,
-        ..seed
-    };
-    let local_chord = LinearFoilOptions {
-        unsteady: UnsteadyModel::QuasiSteadyLocalChord,
-        ..wave_am
-    };
-    let absolute = LinearFoilOptions {
-        pitch_reference: PitchReference::Absolute,
-        ..seed
-    };
-    let exact = LinearFoilOptions {
-        unsteady: UnsteadyModel::Exact,
-        ..local_chord
-    };
+    let steps = LinearFoilOptions::headline_steps(Planform::seed_horizontal().strips);
+    let seed = steps.seed;
     let sc5 = SEA_CONDITIONS[4];
     let grid = headline_omegas();
     let mut headline = Vec::new();
@@ -191,10 +170,10 @@ pub fn compute(ships: &Ships) -> Res<Seeds> {
             "frequency domain, the seed's eqs. 13-23: C = S = 1, root-chord added mass, hull pitch reference",
             seed,
         ),
-        ("2", "(1) with the earth pitch reference (eq. 3 read literally)", absolute),
-        ("3", "(1) + the wave's added-mass force m_a dv/dt", wave_am),
-        ("4", "(3) + the local chord in the added mass", local_chord),
-        ("5", "(4) with Theodorsen C(k) and Sears S(k)", exact),
+        ("2", "(1) with the earth pitch reference (eq. 3 read literally)", steps.absolute),
+        ("3", "(1) + the wave's added-mass force m_a dv/dt", steps.wave_added_mass),
+        ("4", "(3) + the local chord in the added mass", steps.local_chord),
+        ("5", "(4) with Theodorsen C(k) and Sears S(k)", steps.exact),
     ] {
         let t0 = thrust_kp(&ships.ships[0], h, &o, sc5, 180.0, &grid)?;
         let t1 = thrust_kp(&ships.ships[1], h, &o, sc5, 180.0, &grid)?;
