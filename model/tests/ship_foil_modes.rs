@@ -1,8 +1,9 @@
 //! Foil modes on the time-domain ship (issue 4): the quasi-steady (C = 1) linear limit against
 //! the frequency-domain ship with the seed's wings, the vertical wing-keel (sway/roll), the
-//! spring foil's pitch degree of freedom, the command mode's rate-limited actuator, and the
-//! foil's power balance. Each compares with an independent number: the frequency-domain
-//! solution, an analytic natural frequency or actuator response, or conservation of energy.
+//! spring foil's pitch degree of freedom, the command mode's rate-limited actuator and its
+//! pitch acceleration, and the foil's power balance. Each compares with an independent number:
+//! the frequency-domain solution, an analytic natural frequency or actuator response, the
+//! forced mode's analytic pitch, or conservation of energy.
 
 mod common;
 
