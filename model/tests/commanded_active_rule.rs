@@ -18,7 +18,7 @@ use foilhull_model::ship::{
     FoilPitch, PitchActuator, PitchReference, Ship, ShipFoil, TimeDomainOptions,
 };
 use foilhull_model::water::Water;
-use foilhull_model::waves::{SeaState, Spectrum, WaveField};
+use foilhull_model::waves::{SeaState, WaveField};
 use std::collections::VecDeque;
 
 const W: f64 = 0.5;
@@ -42,13 +42,11 @@ struct Run {
     pitch_rad: f64,
 }
 
-fn sea_condition_5() -> WaveField {
+/// `common::sea_condition_5`'s spectrum and heading with the sea of seed 7.
+fn sea_condition_5_seed_7() -> WaveField {
     let (def, _) = seed_ship();
     let sea = SeaState::LongCrested {
-        spectrum: Spectrum::Bretschneider {
-            hs_m: 5.0,
-            tp_s: 11.0,
-        },
+        spectrum: sea_condition_5_spectrum(),
         heading_rad: std::f64::consts::PI,
         components: 200,
         seed: 7,
@@ -64,7 +62,8 @@ fn run(pitch: FoilPitch, control: Option<Loop>, sample_s: f64) -> Run {
         pitch,
     );
     let options = TimeDomainOptions::default();
-    let mut ship = Ship::with_foils(def, model, sea_condition_5(), options, vec![wing]).unwrap();
+    let mut ship =
+        Ship::with_foils(def, model, sea_condition_5_seed_7(), options, vec![wing]).unwrap();
     let mut controller = control.map(|c| {
         let settings = ControllerSettings {
             law: PitchLaw::Active { w: W },
