@@ -10,13 +10,10 @@
 mod common;
 
 use common::*;
-use foilhull_model::foil::{Foil, FoilOptions, Planform};
 use foilhull_model::foil_control::{
     ControllerSettings, FoilController, Measurements, PitchLaw, WingMeasurement,
 };
-use foilhull_model::ship::{
-    FoilPitch, PitchActuator, PitchReference, Ship, ShipFoil, TimeDomainOptions,
-};
+use foilhull_model::ship::{FoilPitch, PitchActuator, PitchReference, Ship, TimeDomainOptions};
 use foilhull_model::water::Water;
 use foilhull_model::waves::{SeaState, WaveField};
 use std::collections::VecDeque;
@@ -56,11 +53,7 @@ fn sea_condition_5_seed_7() -> WaveField {
 
 fn run(pitch: FoilPitch, control: Option<Loop>, sample_s: f64) -> Run {
     let (def, model) = seed_ship();
-    let wing = ShipFoil::new(
-        Foil::naca0012(Planform::seed_horizontal(), FoilOptions::default()).unwrap(),
-        [15.0, 0.0, -3.6],
-        pitch,
-    );
+    let wing = seed_wing(pitch);
     let options = TimeDomainOptions::default();
     let mut ship =
         Ship::with_foils(def, model, sea_condition_5_seed_7(), options, vec![wing]).unwrap();

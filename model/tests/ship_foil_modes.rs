@@ -306,11 +306,7 @@ fn command_pitch_follows_the_rate_limited_first_order_actuator() {
         time_constant_s: 0.2,
         rate_limit_rad_s: 0.5,
     };
-    let foil = ShipFoil::new(
-        Foil::naca0012(Planform::seed_horizontal(), FoilOptions::default()).unwrap(),
-        [15.0, 0.0, -3.6],
-        FoilPitch::Command(actuator),
-    );
+    let foil = seed_wing(FoilPitch::Command(actuator));
     let opts = TimeDomainOptions {
         solver_step_s: 0.001,
         ..TimeDomainOptions::default()
@@ -357,13 +353,6 @@ fn command_pitch_follows_the_rate_limited_first_order_actuator() {
 fn commanded_pitch_converges_on_the_forced_pitch_with_its_acceleration() {
     let (def, model) = seed_ship();
     let (amplitude, omega, tau) = (0.15, 2.0, 0.05);
-    let wing = |pitch| {
-        ShipFoil::new(
-            Foil::naca0012(Planform::seed_horizontal(), FoilOptions::default()).unwrap(),
-            [15.0, 0.0, -3.6],
-            pitch,
-        )
-    };
     let forced = FoilPitch::Forced(ForcedPitch {
         neutral_rad: 0.0,
         amplitude_rad: amplitude,
@@ -381,7 +370,7 @@ fn commanded_pitch_converges_on_the_forced_pitch_with_its_acceleration() {
             solver_step_s: 0.001,
             ..TimeDomainOptions::default()
         };
-        let ship = |pitch| Ship::with_foils(def, model, calm(def), opts, vec![wing(pitch)]);
+        let ship = |pitch| Ship::with_foils(def, model, calm(def), opts, vec![seed_wing(pitch)]);
         let (mut f, mut c) = (ship(forced).unwrap(), ship(commanded).unwrap());
         let (mut m2, mut d2, mut thrust, mut n) = (0.0, 0.0, [0.0; 2], 0.0);
         while f.time_s() < end - 1e-9 {
@@ -641,11 +630,7 @@ fn spring_foil_thrust_in_regular_waves_and_its_trend_with_stiffness() {
 fn bad_spring_and_command_foils_are_rejected_with_their_names() {
     let (def, model) = seed_ship();
     let err_at = |pitch, solver_step_s| {
-        let foil = ShipFoil::new(
-            Foil::naca0012(Planform::seed_horizontal(), FoilOptions::default()).unwrap(),
-            [15.0, 0.0, -3.6],
-            pitch,
-        );
+        let foil = seed_wing(pitch);
         let options = TimeDomainOptions {
             solver_step_s,
             ..TimeDomainOptions::default()
@@ -761,13 +746,6 @@ fn inflow_angle_output_is_the_active_rules_angle_over_w_and_follows_the_referenc
     // hd = zd - (x - xG) thetad (no roll in head seas).
     let (def, model) = seed_ship();
     let w = 0.5;
-    let wing = |pitch| {
-        ShipFoil::new(
-            Foil::naca0012(Planform::seed_horizontal(), FoilOptions::default()).unwrap(),
-            [15.0, 0.0, -3.6],
-            pitch,
-        )
-    };
     let active = FoilPitch::Active {
         w,
         wave_corrected: true,
@@ -775,13 +753,13 @@ fn inflow_angle_output_is_the_active_rules_angle_over_w_and_follows_the_referenc
     };
     let sea = bretschneider(def, 5.0, 11.0, 180.0);
     let opts = TimeDomainOptions::default();
-    let mut s = Ship::with_foils(def, model, sea.clone(), opts, vec![wing(active)]).unwrap();
+    let mut s = Ship::with_foils(def, model, sea.clone(), opts, vec![seed_wing(active)]).unwrap();
     let mut fixed = Ship::with_foils(
         def,
         model,
         sea,
         opts,
-        vec![wing(FoilPitch::Fixed { angle_rad: 0.0 })],
+        vec![seed_wing(FoilPitch::Fixed { angle_rad: 0.0 })],
     )
     .unwrap();
     let x_rel_g = 15.0 - def.hull.mass.xg_m;

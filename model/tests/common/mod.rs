@@ -54,6 +54,17 @@ pub fn sea_condition_5_spectrum() -> foilhull_model::waves::Spectrum {
     }
 }
 
+/// The core seed's horizontal wing (NACA 0012, the default foil options) with its pivot at
+/// x 15 m, z -3.6 m, pitched as `pitch`.
+pub fn seed_wing(pitch: foilhull_model::ship::FoilPitch) -> foilhull_model::ship::ShipFoil {
+    use foilhull_model::foil::{Foil, FoilOptions, Planform};
+    foilhull_model::ship::ShipFoil::new(
+        Foil::naca0012(Planform::seed_horizontal(), FoilOptions::default()).expect("seed wing"),
+        [15.0, 0.0, -3.6],
+        pitch,
+    )
+}
+
 /// Deep-water wave frequency of the wave `lambda_over_l` ship lengths long.
 pub fn omega_for(lambda_over_l: f64, length_m: f64) -> f64 {
     (2.0 * std::f64::consts::PI / (lambda_over_l * length_m) * 9.81).sqrt()
